@@ -1,21 +1,11 @@
 // Section `dem_scenes`: quick versions of the DEM scenes of harness/scenes/dem_*.json (the full
 // versions with --full), every check of every scene a record; the tolerance and its
 // justification travel with each record (set in the scene kind, see harness/src/run/).
-#include <fmt/format.h>
-
-#include "ktgf/harness/run.hpp"
-#include "ktgf/harness/validation.hpp"
+#include "quick_scenes.hpp"
 
 namespace ktgf::harness {
 
-namespace fs = std::filesystem;
-
 namespace {
-
-struct QuickScene {
-  const char* file;
-  std::vector<std::string> quick;  ///< --set overrides of the quick version
-};
 
 const std::vector<QuickScene>& scene_list() {
   static const std::vector<QuickScene> s = {
@@ -47,24 +37,7 @@ Section dem_scenes_section() {
   s.name = "dem_scenes";
   s.description = "DEM scenes (quick versions): restitution, apex heights, rolling, Haff cooling, energy books";
   s.run = [](const ValidationOptions& opt) {
-    SectionResult r;
-    const fs::path dir = fs::path(KTGF_SOURCE_DIR) / "harness" / "scenes";
-    for (const auto& q : scene_list()) {
-      json user = read_json_file(dir / q.file);
-      if (!opt.full)
-        for (const auto& set : q.quick) apply_set(user, set);
-      const RunOutput out = run_scene(resolve_scene(user));
-      const json& sum = out.summary;
-      for (const auto& c : sum["checks"]) {
-        json rec = c;
-        rec["name"] = fmt::format("{}: {}", q.file, c["name"].get<std::string>());
-        rec["run_time_s"] = sum["run_time_s"];
-        rec["pass"] = c["pass"].get<bool>() && sum["complete"].get<bool>();
-        (rec["pass"].get<bool>() ? r.passed : r.failed) += 1;
-        r.records.push_back(rec);
-      }
-    }
-    return r;
+    return run_quick_scenes(scene_list(), opt);
   };
   return s;
 }

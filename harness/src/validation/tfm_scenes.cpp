@@ -1,25 +1,14 @@
 // Section `tfm_scenes`: quick versions of the two-fluid scenes of harness/scenes/tfm_*.json (the
 // full versions with --full), every check of every scene a record with its tolerance and
 // justification (set in the scene kind, harness/src/run/scene_tfm.cpp) and the scene's cell-step rate.
-#include <fmt/format.h>
-
-#include "ktgf/harness/run.hpp"
-#include "ktgf/harness/validation.hpp"
+#include "quick_scenes.hpp"
 
 namespace ktgf::harness {
 
-namespace fs = std::filesystem;
-
 namespace {
 
-struct QuickTfmScene {
-  const char* file;
-  std::vector<std::string> quick;  ///< --set overrides of the quick version
-  std::vector<std::string> full;   ///< --set overrides of the --full version
-};
-
-const std::vector<QuickTfmScene>& tfm_scene_list() {
-  static const std::vector<QuickTfmScene> s = {
+const std::vector<QuickScene>& tfm_scene_list() {
+  static const std::vector<QuickScene> s = {
       // the scene files are already quick (< 0.3 s each); --full refines the ladders
       {"tfm_hcs.json", {}, {"dt_ladder=[4e-4, 2e-4, 1e-4, 5e-5, 2.5e-5, 1.25e-5]"}},
       {"tfm_sedimentation.json", {}, {"cells=400", "dt_max=1e-4"}},
@@ -46,24 +35,7 @@ Section tfm_scenes_section() {
   s.description = "two-fluid column scenes (quick versions): Haff cooling orders, hindered settling, Ergun packed bed, MMS "
                   "orders, simple shear vs Lun";
   s.run = [](const ValidationOptions& opt) {
-    SectionResult r;
-    const fs::path dir = fs::path(KTGF_SOURCE_DIR) / "harness" / "scenes";
-    for (const auto& q : tfm_scene_list()) {
-      json user = read_json_file(dir / q.file);
-      for (const auto& set : opt.full ? q.full : q.quick) apply_set(user, set);
-      const RunOutput out = run_scene(resolve_scene(user));
-      const json& sum = out.summary;
-      for (const auto& c : sum["checks"]) {
-        json rec = c;
-        rec["name"] = fmt::format("{}: {}", q.file, c["name"].get<std::string>());
-        rec["run_time_s"] = sum["run_time_s"];
-        rec["cell_steps_per_s"] = sum["results"].value("cell_steps_per_s", 0.0);
-        rec["pass"] = c["pass"].get<bool>() && sum["complete"].get<bool>();
-        (rec["pass"].get<bool>() ? r.passed : r.failed) += 1;
-        r.records.push_back(rec);
-      }
-    }
-    return r;
+    return run_quick_scenes(tfm_scene_list(), opt);
   };
   return s;
 }
