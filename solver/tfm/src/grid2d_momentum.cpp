@@ -1,0 +1,430 @@
+// The 2D bed: face predictors of both phases, the pressure projection and the solids-fraction
+// correction (one momentum step; see grid2d.hpp).
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "grid2d_detail.hpp"
+#include "ktgf/solver/tfm/grid2d.hpp"
+
+namespace ktgf::solver::tfm {
+
+using detail::tvd;
+
+void Grid2D::momentum_step(double dt) {
+  const int nx = s_.nx, ny = s_.ny;
+  const auto NX = std::size_t(nx), NY = std::size_t(ny), NXF = NX + 1;
+  const auto nc = NX * NY;
+  const Bdf bc = bdf_coefficients(dt);
+  const bool bdf2 = bc.c2 != 0.0;
+  const double c0 = bc.c0, rg = s_.rho_g, rs = s_.rho_s, U = s_.u_inlet;
+  // the old-level part of the inertia, c0 u^n (BE) or c1 u^n - c2 u^{n-1} (BDF2)
+  auto told = [&](const std::vector<double>& u, const std::vector<double>& up, std::size_t F) {
+    return bdf2 ? bc.c1 * u[F] - bc.c2 * up[F] : c0 * u[F];
+  };
+  const Grid2DSources& sr = src_;
+  const bool have_src = bool(s_.sources);
+  const bool visc = s_.viscous;
+  const bool jj = s_.solids_johnson_jackson;
+  const double gas_wall = s_.gas_no_slip ? 2.0 : 0.0, sol_wall = s_.solids_no_slip && !jj ? 2.0 : 0.0;
+  auto xf = [&](int i, int j) { return std::size_t(i) + NXF * std::size_t(j); };
+  auto yf = [&](int i, int j) { return std::size_t(i) + NX * std::size_t(j); };
+  auto A = [&](int i, int j) { return alpha_[cell(i, j)]; };
+
+  // Face arrays (x-faces then y-faces): predictors, sensitivities, fractions.
+  const std::size_t nxf = ug_.size(), nyf = vg_.size();
+  // scratch buffers kept between steps (no allocation per step)
+  if (work_.size() < 24) work_.resize(24);
+  int next_buf = 0;
+  auto buf = [&](std::size_t n) -> std::vector<double>& {
+    auto& v = work_[std::size_t(next_buf++)];
+    v.assign(n, 0.0);
+    return v;
+  };
+  auto &ugx = buf(nxf), &usx = buf(nxf), &cgx = buf(nxf), &csx = buf(nxf), &agx = buf(nxf), &asx = buf(nxf),
+       &cfx = buf(nxf);
+  auto &ugy = buf(nyf), &usy = buf(nyf), &cgy = buf(nyf), &csy = buf(nyf), &agy = buf(nyf), &asy = buf(nyf),
+       &cfy = buf(nyf);
+  // Solids convection is upwind in the continuity's solids volume fluxes q = alpha_s' u_s (TVD
+  // donor fractions, previous velocities): a face's control volume gains the momentum of the
+  // upstream face with that face's own flux along the face normal, and with the mean of the two
+  // crossing fluxes on its sides. It is the non-conservative form derived from the conservative one
+  // by subtracting continuity; a face whose donor cell is empty carries q = 0, so the ghost velocity
+  // of the empty faces above a bed surface no longer pushes on the surface (the plain alpha u.grad u
+  // form did; in the 1D column that was +10-15 % on the packed-bed pressure drop and +1.5-4 % on the
+  // fluidised one, see column.cpp).
+  // Measured on tfm_bubbling_bed (30 x 200, 2 s): time-mean dp +4.0 % over the weight (plain form
+  // +9.5 %). Open: with it, TfmGrid2DTheta.UniformThetaStaysUniform* drift to 7e-6 (plain: < 1e-9),
+  // and the 1 mm bed of tfm_bubbling_bed_dem_match went non-finite at t = 0.85 s with it: a switch
+  // (solids_flux_convection), off by default (scene key solids_convection = flux).
+  const bool flux_conv = s_.convection && s_.solids_flux_convection;
+  auto &qx = buf(nxf), &qy = buf(nyf);
+  if (flux_conv) {
+    for (int j = 0; j < ny; ++j)
+      for (int i = 1; i < nx; ++i) {
+        auto line = [&](int k) { return A(k, j); };
+        qx[xf(i, j)] = std::max(tvd(line, nx, i - 1, us_[xf(i, j)] > 0), 0.0) * us_[xf(i, j)];
+      }
+    for (int j = 1; j < ny; ++j)
+      for (int i = 0; i < nx; ++i) {
+        auto line = [&](int k) { return A(i, k); };
+        qy[yf(i, j)] = std::max(tvd(line, ny, j - 1, vs_[yf(i, j)] > 0), 0.0) * vs_[yf(i, j)];
+      }
+  }
+
+  // the 2x2 partial elimination of one face: returns predictors and sensitivities
+  struct Face {
+    double ug, us, cg, cs, cf;
+  };
+  auto eliminate = [](double ag, double as, double a_g, double a_s, double beta, double b_g, double b_s, double agp,
+                      double asp) {
+    const double det = a_g * a_s - beta * beta;
+    Face f;
+    f.ug = (a_s * b_g + beta * b_s) / det;
+    f.us = (beta * b_g + a_g * b_s) / det;
+    f.cg = (a_s * ag + beta * as) / det;
+    f.cs = (beta * ag + a_g * as) / det;
+    // sensitivity of u_s to the solids-pressure gradient at fixed mixture flux (1D column's c_f)
+    const double Aa = as * a_g + ag * beta, Bb = as * beta + ag * a_s;
+    f.cf = ag / (Aa * asp / agp + Bb);
+    return f;
+  };
+
+  // ---- x-faces (internal i = 1..nx-1) --------------------------------------------------------
+  for (int j = 0; j < ny; ++j)
+    for (int i = 1; i < nx; ++i) {
+      const std::size_t F = xf(i, j), cl = cell(i - 1, j), cr = cell(i, j);
+      const double as = std::max(0.5 * (alpha_[cl] + alpha_[cr]), s_.alpha_floor), ag = 1.0 - as;
+      const double beta = 0.5 * (beta_[cl] + beta_[cr]);
+      double a_g = rg * ag * c0 + beta, a_s = rs * as * c0 + beta;
+      double b_g = rg * ag * told(ug_, ug_prev_, F), b_s = rs * as * told(us_, us_prev_, F) - (P_[cr] - P_[cl]) / dx_;
+      if (have_src) {
+        if (!sr.gas_x.empty()) b_g += sr.gas_x[F];
+        if (!sr.solids_x.empty()) b_s += sr.solids_x[F];
+      }
+      // convection u du/dx + v du/dy, first-order upwind, explicit
+      auto conv = [&](const std::vector<double>& u, const std::vector<double>& v) {
+        const double uf = u[F];
+        const double vf = 0.25 * (v[yf(i - 1, j)] + v[yf(i, j)] + v[yf(i - 1, j + 1)] + v[yf(i, j + 1)]);
+        const double dudx = uf > 0 ? (uf - u[xf(i - 1, j)]) / dx_ : (u[xf(i + 1, j)] - uf) / dx_;
+        double dudy = 0;
+        if (vf > 0 && j > 0) dudy = (uf - u[xf(i, j - 1)]) / dy_;
+        else if (vf < 0 && j + 1 < ny) dudy = (u[xf(i, j + 1)] - uf) / dy_;
+        return uf * dudx + vf * dudy;
+      };
+      if (s_.convection) {
+        b_g -= rg * ag * conv(ug_, vg_);
+        if (!flux_conv) b_s -= rs * as * conv(us_, vs_);
+      }
+      if (flux_conv) {
+        // implicit in u_f (inflow weights on the diagonal), explicit in the upstream velocities
+        double w = 0, wu = 0;
+        auto in = [&](double q, double d, double u_up) { const double c = std::max(q, 0.0) / d; w += c, wu += c * u_up; };
+        in(qx[xf(i - 1, j)], dx_, us_[xf(i - 1, j)]);
+        in(-qx[xf(i + 1, j)], dx_, us_[xf(i + 1, j)]);
+        if (j > 0) in(0.5 * (qy[yf(i - 1, j)] + qy[yf(i, j)]), dy_, us_[xf(i, j - 1)]);
+        if (j + 1 < ny) in(-0.5 * (qy[yf(i - 1, j + 1)] + qy[yf(i, j + 1)]), dy_, us_[xf(i, j + 1)]);
+        a_s += rs * w;
+        b_s += rs * wu;
+      }
+      if (visc) {
+        // div(mu grad u): east/west cell viscosities, north/south corner means; top/bottom zero gradient
+        auto lap = [&](const std::vector<double>& u, double mw, double me, double ms, double mn, double& diag) {
+          double s = me * u[xf(i + 1, j)] / (dx_ * dx_) + mw * u[xf(i - 1, j)] / (dx_ * dx_);
+          diag += (me + mw) / (dx_ * dx_);
+          if (j + 1 < ny) {
+            s += mn * u[xf(i, j + 1)] / (dy_ * dy_);
+            diag += mn / (dy_ * dy_);
+          }
+          if (j > 0) {
+            s += ms * u[xf(i, j - 1)] / (dy_ * dy_);
+            diag += ms / (dy_ * dy_);
+          }
+          return s;
+        };
+        const double mg = s_.mu_g * ag;
+        double dg = 0, ds = 0;
+        b_g += lap(ug_, mg, mg, mg, mg, dg);
+        auto corner = [&](int jj) {
+          if (jj < 0 || jj >= ny) return 0.0;
+          return 0.25 * (mus_[cell(i - 1, jj)] + mus_[cell(i, jj)] +
+                         mus_[cell(i - 1, std::clamp(jj + 1, 0, ny - 1))] + mus_[cell(i, std::clamp(jj + 1, 0, ny - 1))]);
+        };
+        b_s += lap(us_, mus_[cl], mus_[cr], corner(j - 1), corner(j), ds);
+        a_g += dg;
+        a_s += ds;
+      }
+      // TVD face fractions upwind of the previous velocities
+      auto line = [&](int k) { return A(k, j); };
+      const double asp = std::max(tvd(line, nx, i - 1, us_[F] > 0), 0.0);
+      const double agp = 1.0 - std::max(tvd(line, nx, i - 1, ug_[F] > 0), 0.0);
+      const Face f = eliminate(ag, as, a_g, a_s, beta, b_g, b_s, agp, asp);
+      ugx[F] = f.ug, usx[F] = f.us, cgx[F] = f.cg, csx[F] = f.cs, cfx[F] = f.cf, agx[F] = agp, asx[F] = asp;
+    }
+
+  // ---- y-faces (internal j = 1..ny-1, and the top face j = ny for the gas) ------------------
+  for (int j = 1; j <= ny; ++j)
+    for (int i = 0; i < nx; ++i) {
+      const std::size_t F = yf(i, j);
+      const bool top = j == ny;
+      const std::size_t cb = cell(i, j - 1), ct = top ? cb : cell(i, j);
+      const double as = std::max(0.5 * (alpha_[cb] + alpha_[ct]), s_.alpha_floor), ag = 1.0 - as;
+      const double beta = 0.5 * (beta_[cb] + beta_[ct]);
+      double a_g = rg * ag * c0 + beta, a_s = rs * as * c0 + beta;
+      double b_g = rg * ag * (told(vg_, vg_prev_, F) - s_.g);
+      double b_s = rs * as * (told(vs_, vs_prev_, F) - s_.g) - (top ? 0.0 : (P_[ct] - P_[cb]) / dy_);
+      if (have_src) {
+        if (!sr.gas_y.empty()) b_g += sr.gas_y[F];
+        if (!sr.solids_y.empty() && !top) b_s += sr.solids_y[F];
+      }
+      auto conv = [&](const std::vector<double>& u, const std::vector<double>& v) {
+        const double vf = v[F];
+        const int jt = std::min(j, ny - 1);
+        const double uf = 0.25 * (u[xf(i, j - 1)] + u[xf(i + 1, j - 1)] + u[xf(i, jt)] + u[xf(i + 1, jt)]);
+        double dvdy;
+        if (vf > 0) dvdy = (vf - v[yf(i, j - 1)]) / dy_;
+        else dvdy = top ? 0.0 : (v[yf(i, j + 1)] - vf) / dy_;
+        double dvdx = 0;
+        if (uf > 0 && i > 0) dvdx = (vf - v[yf(i - 1, j)]) / dx_;
+        else if (uf < 0 && i + 1 < nx) dvdx = (v[yf(i + 1, j)] - vf) / dx_;
+        return vf * dvdy + uf * dvdx;
+      };
+      if (s_.convection) {
+        b_g -= rg * ag * conv(ug_, vg_);
+        if (!top && !flux_conv) b_s -= rs * as * conv(us_, vs_);
+      }
+      if (flux_conv && !top) {
+        {
+          double w = 0, wu = 0;
+          auto in = [&](double q, double d, double u_up) { const double c = std::max(q, 0.0) / d; w += c, wu += c * u_up; };
+          in(qy[yf(i, j - 1)], dy_, vs_[yf(i, j - 1)]);
+          in(-qy[yf(i, j + 1)], dy_, vs_[yf(i, j + 1)]);
+          if (i > 0) in(0.5 * (qx[xf(i, j - 1)] + qx[xf(i, j)]), dx_, vs_[yf(i - 1, j)]);
+          if (i + 1 < nx) in(-0.5 * (qx[xf(i + 1, j - 1)] + qx[xf(i + 1, j)]), dx_, vs_[yf(i + 1, j)]);
+          a_s += rs * w;
+          b_s += rs * wu;
+        }
+      }
+      if (visc) {
+        // north/south: cell viscosities; east/west: corner means, or the wall (ghost -v: 2 mu / dx^2)
+        auto lap = [&](const std::vector<double>& v, double ms, double mn, double mw, double me, double wall,
+                       double& diag) {
+          double s = 0;
+          if (!top) {
+            s += mn * v[yf(i, j + 1)] / (dy_ * dy_);
+            diag += mn / (dy_ * dy_);
+          }
+          s += ms * v[yf(i, j - 1)] / (dy_ * dy_);
+          diag += ms / (dy_ * dy_);
+          if (i + 1 < nx) {
+            s += me * v[yf(i + 1, j)] / (dx_ * dx_);
+            diag += me / (dx_ * dx_);
+          } else diag += wall * me / (dx_ * dx_);
+          if (i > 0) {
+            s += mw * v[yf(i - 1, j)] / (dx_ * dx_);
+            diag += mw / (dx_ * dx_);
+          } else diag += wall * mw / (dx_ * dx_);
+          return s;
+        };
+        const double mg = s_.mu_g * ag;
+        double dg = 0;
+        b_g += lap(vg_, mg, mg, mg, mg, gas_wall, dg);
+        a_g += dg;
+        if (!top) {
+          auto corner = [&](int ii) {
+            const int i0 = std::clamp(ii, 0, nx - 1), i1 = std::clamp(ii + 1, 0, nx - 1);
+            return 0.25 * (mus_[cell(i0, j - 1)] + mus_[cell(i1, j - 1)] + mus_[cell(i0, j)] + mus_[cell(i1, j)]);
+          };
+          double ds = 0;
+          b_s += lap(vs_, mus_[cb], mus_[ct], i > 0 ? corner(i - 1) : mus_[cb], i + 1 < nx ? corner(i) : mus_[cb],
+                     sol_wall, ds);
+          a_s += ds;
+        }
+      }
+      if (jj && !top && (i == 0 || i + 1 == nx)) a_s += jj_wall_coefficient(cb, ct) / dx_;
+      if (top) {
+        // gas outlet: solids at rest on the face (a wall for them), gas momentum alone
+        const double agp = 1.0 - alpha_[cb];
+        ugy[F] = b_g / a_g;
+        cgy[F] = ag / a_g;
+        agy[F] = agp;
+        continue;
+      }
+      auto line = [&](int k) { return A(i, k); };
+      const double asp = std::max(tvd(line, ny, j - 1, vs_[F] > 0), 0.0);
+      const double agp = 1.0 - std::max(tvd(line, ny, j - 1, vg_[F] > 0), 0.0);
+      const Face f = eliminate(ag, as, a_g, a_s, beta, b_g, b_s, agp, asp);
+      ugy[F] = f.ug, usy[F] = f.us, cgy[F] = f.cg, csy[F] = f.cs, cfy[F] = f.cf, agy[F] = agp, asy[F] = asp;
+    }
+
+  auto spd_solve = [this](const Stencil5& a, const std::vector<double>& b, std::vector<double>& x, double tol,
+                          int max_iter, double abs_floor) {
+    return s_.pressure_solver == PressureSolver::multigrid ? mg_.solve(a, b, x, tol, max_iter, abs_floor)
+                                                           : pcg_.solve(a, b, x, tol, max_iter, abs_floor);
+  };
+  // ---- pressure equation: sum_f T_f (p_c - p_nb) = -div(F*) -------------------------------
+  auto& rhs = buf(nc);
+  std::fill(pa_.diag.begin(), pa_.diag.end(), 0.0);
+  std::fill(pa_.east.begin(), pa_.east.end(), 0.0);
+  std::fill(pa_.north.begin(), pa_.north.end(), 0.0);
+  for (int j = 0; j < ny; ++j)
+    for (int i = 1; i < nx; ++i) {
+      const std::size_t F = xf(i, j), cl = cell(i - 1, j), cr = cell(i, j);
+      const double T = (agx[F] * cgx[F] + asx[F] * csx[F]) * dy_ / dx_;
+      const double Fs = (agx[F] * ugx[F] + asx[F] * usx[F]) * dy_;
+      pa_.diag[cl] += T;
+      pa_.diag[cr] += T;
+      pa_.east[cl] = T;
+      rhs[cl] -= Fs;
+      rhs[cr] += Fs;
+    }
+  for (int j = 1; j <= ny; ++j)
+    for (int i = 0; i < nx; ++i) {
+      const std::size_t F = yf(i, j), cb = cell(i, j - 1);
+      if (j == ny) {
+        const double T = agy[F] * cgy[F] * dx_ / (0.5 * dy_);
+        pa_.diag[cb] += T;
+        rhs[cb] -= agy[F] * ugy[F] * dx_;
+        continue;
+      }
+      const std::size_t ct = cell(i, j);
+      const double T = (agy[F] * cgy[F] + asy[F] * csy[F]) * dx_ / dy_;
+      const double Fs = (agy[F] * ugy[F] + asy[F] * usy[F]) * dx_;
+      pa_.diag[cb] += T;
+      pa_.diag[ct] += T;
+      pa_.north[cb] = T;
+      rhs[cb] -= Fs;
+      rhs[ct] += Fs;
+    }
+  for (int i = 0; i < nx; ++i) rhs[cell(i, 0)] += U * dx_;  // inlet gas flux
+  // absolute floor of the residual scale: the inlet volume flux per cell (round-off of a quiet box)
+  last_p_iter_ = spd_solve(pa_, rhs, p_, s_.pressure_tol, 5000, std::max(U, 1e-3) * dx_ * std::sqrt(double(nc)));
+
+  // ---- velocities from the pressure ---------------------------------------------------------
+  for (int j = 0; j < ny; ++j)
+    for (int i = 1; i < nx; ++i) {
+      const std::size_t F = xf(i, j);
+      const double g = (p_[cell(i, j)] - p_[cell(i - 1, j)]) / dx_;
+      ug_[F] = ugx[F] - cgx[F] * g;
+      us_[F] = usx[F] - csx[F] * g;
+    }
+  for (int j = 1; j <= ny; ++j)
+    for (int i = 0; i < nx; ++i) {
+      const std::size_t F = yf(i, j);
+      if (j == ny) {
+        vg_[F] = ugy[F] - cgy[F] * (0.0 - p_[cell(i, ny - 1)]) / (0.5 * dy_);
+        vs_[F] = 0.0;
+        continue;
+      }
+      const double g = (p_[cell(i, j)] - p_[cell(i, j - 1)]) / dy_;
+      vg_[F] = ugy[F] - cgy[F] * g;
+      vs_[F] = usy[F] - csy[F] * g;
+    }
+  for (int i = 0; i < nx; ++i) {
+    vg_[yf(i, 0)] = U / (1.0 - alpha_[cell(i, 0)]);
+    vs_[yf(i, 0)] = 0.0;
+  }
+
+  // ---- solids fraction correction: (I + G^1/2 L G^1/2) z = G^1/2 r ------------------------
+  // BDF2: c0 alpha^{n+1} = c1 alpha^n - c2 alpha^{n-1} - div(m): the step dte = 1/c0 from the
+  // extrapolated level (c1 alpha^n - c2 alpha^{n-1}) / c0 (BE: dte = dt from alpha^n)
+  const double V = dx_ * dy_;
+  auto &r = buf(nc), &sg = buf(nc), &tx = buf(nxf), &ty = buf(nyf);
+  for (std::size_t c = 0; c < nc; ++c) sg[c] = std::sqrt(G_[c]);
+  const double dte = bdf2 ? 1.0 / c0 : dt;
+  if (bdf2)
+    for (std::size_t c = 0; c < nc; ++c) r[c] = (bc.c1 * alpha_[c] - bc.c2 * alpha_prev_[c]) * dte - alpha_[c];
+  if (have_src && !sr.solids_volume.empty())
+    for (std::size_t c = 0; c < nc; ++c) r[c] += dte * sr.solids_volume[c];
+  std::fill(ca_.east.begin(), ca_.east.end(), 0.0);
+  std::fill(ca_.north.begin(), ca_.north.end(), 0.0);
+  std::fill(ca_.diag.begin(), ca_.diag.end(), 1.0);
+  for (int j = 0; j < ny; ++j)
+    for (int i = 1; i < nx; ++i) {
+      const std::size_t F = xf(i, j), cl = cell(i - 1, j), cr = cell(i, j);
+      const double fl = asx[F] * us_[F] * dy_ * dte / V;
+      r[cl] -= fl;
+      r[cr] += fl;
+      const double t = dte * asx[F] * cfx[F] * dy_ / (dx_ * V);
+      tx[F] = t;
+      ca_.diag[cl] += G_[cl] * t;
+      ca_.diag[cr] += G_[cr] * t;
+      ca_.east[cl] = sg[cl] * sg[cr] * t;
+    }
+  for (int j = 1; j < ny; ++j)
+    for (int i = 0; i < nx; ++i) {
+      const std::size_t F = yf(i, j), cb = cell(i, j - 1), ct = cell(i, j);
+      const double fl = asy[F] * vs_[F] * dx_ * dte / V;
+      r[cb] -= fl;
+      r[ct] += fl;
+      const double t = dte * asy[F] * cfy[F] * dx_ / (dy_ * V);
+      ty[F] = t;
+      ca_.diag[cb] += G_[cb] * t;
+      ca_.diag[ct] += G_[ct] * t;
+      ca_.north[cb] = sg[cb] * sg[ct] * t;
+    }
+  auto& rhs_c = buf(nc);
+  double rscale = 0;
+  for (std::size_t c = 0; c < nc; ++c) {
+    rhs_c[c] = sg[c] * r[c];
+    rscale = std::max(rscale, std::abs(r[c]));
+  }
+  for (std::size_t c = 0; c < nc; ++c) zc_[c] = 0.0;
+  last_c_iter_ = spd_solve(ca_, rhs_c, zc_, 1e-12, 5000, 1e-30);
+  // q = G dalpha = G^1/2 z; dalpha = r - L q
+  auto &q = buf(nc), &dal = buf(nc);
+  dal = r;
+  for (std::size_t c = 0; c < nc; ++c) q[c] = sg[c] * zc_[c];
+  for (int j = 0; j < ny; ++j)
+    for (int i = 1; i < nx; ++i) {
+      const std::size_t F = xf(i, j), cl = cell(i - 1, j), cr = cell(i, j);
+      const double d = q[cr] - q[cl];
+      dal[cl] += tx[F] * d;
+      dal[cr] -= tx[F] * d;
+      const double dus = -cfx[F] * d / dx_;
+      us_[F] += dus;
+      ug_[F] -= asx[F] * dus / agx[F];
+    }
+  for (int j = 1; j < ny; ++j)
+    for (int i = 0; i < nx; ++i) {
+      const std::size_t F = yf(i, j), cb = cell(i, j - 1), ct = cell(i, j);
+      const double d = q[ct] - q[cb];
+      dal[cb] += ty[F] * d;
+      dal[ct] -= ty[F] * d;
+      const double dvs = -cfy[F] * d / dy_;
+      vs_[F] += dvs;
+      vg_[F] -= asy[F] * dvs / agy[F];
+    }
+  for (std::size_t c = 0; c < nc; ++c) alpha_[c] += dal[c];
+  if (s_.theta_mode == ThetaMode::transport) {
+    // the solids volume fluxes of the step (walls: zero), for the theta advection
+    fsx_.assign(nxf, 0.0);
+    fsy_.assign(nyf, 0.0);
+    for (int j = 0; j < ny; ++j)
+      for (int i = 1; i < nx; ++i) fsx_[xf(i, j)] = asx[xf(i, j)] * us_[xf(i, j)];
+    for (int j = 1; j < ny; ++j)
+      for (int i = 0; i < nx; ++i) fsy_[yf(i, j)] = asy[yf(i, j)] * vs_[yf(i, j)];
+  }
+
+  // projection residual: max |dt div F| over cells (F with the fractions of the step)
+  double mdiv = 0;
+  for (int j = 0; j < ny; ++j)
+    for (int i = 0; i < nx; ++i) {
+      auto fx = [&](int ii) {
+        if (ii == 0 || ii == nx) return 0.0;
+        const std::size_t F = xf(ii, j);
+        return agx[F] * ug_[F] + asx[F] * us_[F];
+      };
+      auto fy = [&](int jj) {
+        if (jj == 0) return U;
+        const std::size_t F = yf(i, jj);
+        if (jj == ny) return agy[F] * vg_[F];
+        return agy[F] * vg_[F] + asy[F] * vs_[F];
+      };
+      const double d = (fx(i + 1) - fx(i)) / dx_ + (fy(j + 1) - fy(j)) / dy_;
+      mdiv = std::max(mdiv, std::abs(d) * dt);
+    }
+  last_div_ = mdiv;
+}
+
+}  // namespace ktgf::solver::tfm

@@ -1,0 +1,325 @@
+// The 2D bed: granular temperature, transport equation (Picard + PCG) or local equilibrium.
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "grid2d_detail.hpp"
+#include "ktgf/solver/tfm/grid2d.hpp"
+
+#include "ktgf/fluctuation_exchange/viscous_damping.hpp"
+
+namespace ktgf::solver::tfm {
+
+using detail::tvd;
+
+void Grid2D::theta_transport(double dt) {
+  // The granular energy balance of the header, per cell (volume V), after the step's continuity.
+  const int nx = s_.nx, ny = s_.ny;
+  const auto NX = std::size_t(nx), NXF = NX + 1;
+  const auto nc = alpha_.size();
+  const Bdf b = bdf_coefficients(dt);
+  const bool bdf2 = b.c2 != 0.0;
+  const double k32 = 1.5 * s_.rho_s, V = dx_ * dy_;
+  const double a_cap = s_.alpha_max - 1e-6;
+  if (twork_.size() < 10) twork_.resize(10);
+  int next = 0;
+  auto buf = [&]() -> std::vector<double>& {
+    auto& v = twork_[std::size_t(next++)];
+    v.assign(nc, 0.0);
+    return v;
+  };
+  auto &rhs0 = buf(), &sig = buf(), &dvu = buf(), &slip = buf(), &g0 = buf(), &pi1 = buf(), &th = buf(),
+       &rhs = buf();
+  tsink_.assign(nc, 0.0);
+  tsrc_.assign(nc, 0.0);
+  tkap_.assign(nc, 0.0);
+
+  // old level of the time derivative, explicit TVD advection of theta with the step's solids fluxes
+  for (std::size_t c = 0; c < nc; ++c)
+    rhs0[c] = bdf2 ? k32 * (b.c1 * alpha_n_[c] * theta_n_[c] - b.c2 * alpha_prev_[c] * theta_prev_[c])
+                   : k32 * b.c0 * alpha_n_[c] * theta_n_[c];
+  const std::vector<double>& tn = theta_n_;
+  for (int j = 0; j < ny; ++j)
+    for (int i = 1; i < nx; ++i) {
+      const std::size_t F = std::size_t(i) + NXF * std::size_t(j);
+      const double m = fsx_[F];
+      if (m == 0.0) continue;
+      auto line = [&](int k) { return tn[cell(k, j)]; };
+      const double q = k32 * m * std::max(tvd(line, nx, i - 1, m > 0), 0.0) / dx_;
+      rhs0[cell(i - 1, j)] -= q;
+      rhs0[cell(i, j)] += q;
+    }
+  for (int j = 1; j < ny; ++j)
+    for (int i = 0; i < nx; ++i) {
+      const std::size_t F = std::size_t(i) + NX * std::size_t(j);
+      const double m = fsy_[F];
+      if (m == 0.0) continue;
+      auto line = [&](int k) { return tn[cell(i, k)]; };
+      const double q = k32 * m * std::max(tvd(line, ny, j - 1, m > 0), 0.0) / dy_;
+      rhs0[cell(i, j - 1)] -= q;
+      rhs0[cell(i, j)] += q;
+    }
+  if (s_.sources && !src_.granular_energy.empty())
+    for (std::size_t c = 0; c < nc; ++c) rhs0[c] += src_.granular_energy[c];
+
+  // strain rates of the new solids velocity: Sigma = 2 D':D', div u_s; cell slip |u_g - u_s|
+  auto uc = [&](const std::vector<double>& u, int ii, int jj) {
+    const std::size_t w = std::size_t(ii) + NXF * std::size_t(jj);
+    return 0.5 * (u[w] + u[w + 1]);
+  };
+  auto vc = [&](const std::vector<double>& v, int ii, int jj) {
+    const std::size_t sf = cell(ii, jj);
+    return 0.5 * (v[sf] + v[sf + NX]);
+  };
+  for (int j = 0; j < ny; ++j)
+    for (int i = 0; i < nx; ++i) {
+      const std::size_t c = cell(i, j), xw = std::size_t(i) + NXF * std::size_t(j);
+      const double dudx = (us_[xw + 1] - us_[xw]) / dx_;
+      const double dvdy = (vs_[c + NX] - vs_[c]) / dy_;
+      const int jm = std::max(j - 1, 0), jp = std::min(j + 1, ny - 1);
+      const int im = std::max(i - 1, 0), ip = std::min(i + 1, nx - 1);
+      const double dudy = (uc(us_, i, jp) - uc(us_, i, jm)) / (dy_ * double(jp - jm));
+      const double dvdx = (vc(vs_, ip, j) - vc(vs_, im, j)) / (dx_ * double(ip - im));
+      const double bb = 0.5 * (dudy + dvdx), tr = dudx + dvdy;
+      sig[c] = 2.0 * std::max(dudx * dudx + dvdy * dvdy + 2 * bb * bb - tr * tr / 3.0, 0.0);
+      dvu[c] = tr;
+      slip[c] = std::hypot(uc(ug_, i, j) - uc(us_, i, j), vc(vg_, i, j) - vc(vs_, i, j));
+    }
+  // per-cell constants of the step: g0, pi1 = p_s(theta = 1)
+  auto state = [&](std::size_t c, double theta) {
+    kinetic::State<double> st;
+    st.alpha_s = std::clamp(alpha_[c], 0.0, a_cap);
+    st.rho_s = s_.rho_s;
+    st.d_p = s_.d_p;
+    st.theta = theta;
+    st.e = s_.e;
+    st.g0 = g0[c];
+    st.alpha_max = s_.alpha_max;
+    st.beta = beta_[c];
+    st.rho_g = s_.rho_g;
+    st.mu_g = s_.mu_g;
+    st.slip = slip[c];
+    return st;
+  };
+  std::visit(
+      [&](const auto& radial) {
+        for (std::size_t c = 0; c < nc; ++c)
+          g0[c] = radial(radial_distribution::Args<double>{std::clamp(alpha_[c], 0.0, a_cap), s_.alpha_max});
+      },
+      s_.closures.base.radial);
+  std::visit(
+      [&](const auto& kin) {
+        using K = std::decay_t<decltype(kin)>;
+        if constexpr (!std::is_same_v<K, None>)
+          for (std::size_t c = 0; c < nc; ++c) pi1[c] = kin(state(c, 1.0));
+      },
+      s_.closures.base.kinetic_pressure);
+
+  const bool conduct = !std::holds_alternative<None>(s_.closures.conductivity);
+  if (conduct) ta_.resize(nx, ny);
+  th = theta_;  // iterate: theta^n (theta_ is untouched by the momentum step)
+  int it = 0;
+  for (; it < std::max(s_.theta_max_iter, 1); ++it) {
+    std::fill(tsink_.begin(), tsink_.end(), 0.0);
+    std::fill(tsrc_.begin(), tsrc_.end(), 0.0);
+    // production mu_s Sigma (the momentum equation's kinetic viscosity, gas-free form), lagged
+    std::visit(
+        [&](const auto& visc) {
+          using Vm = std::decay_t<decltype(visc)>;
+          if constexpr (!std::is_same_v<Vm, None>)
+            for (std::size_t c = 0; c < nc; ++c)
+              if (th[c] > 0 && sig[c] > 0) {
+                auto st = state(c, th[c]);
+                st.beta = 0.0;
+                tsrc_[c] += visc(st) * sig[c];
+              }
+        },
+        s_.closures.shear_viscosity);
+    // a sink f(theta) < 0 (or source) linearised about the iterate: f ~ f* + f' (theta - theta*)
+    auto linearise = [&](std::size_t c, double f, double fp, double t) {
+      // dissipation-like (f <= 0): sink s = max(-f', -f/t) >= 0, source s t + f >= 0
+      if (f <= 0) {
+        const double sk = std::max(-fp, t > 0 ? -f / t : 0.0);
+        tsink_[c] += sk;
+        tsrc_[c] += std::max(sk * t + f, 0.0);
+      } else {
+        tsrc_[c] += f;  // a net source, lagged
+      }
+    };
+    std::visit(
+        [&](const auto& diss) {
+          using Dm = std::decay_t<decltype(diss)>;
+          if constexpr (!std::is_same_v<Dm, None>)
+            for (std::size_t c = 0; c < nc; ++c)
+              if (th[c] > 0) {
+                const auto st = state(c, th[c]);
+                linearise(c, -diss(st), -kinetic::d_dtheta(diss, st), th[c]);
+              }
+        },
+        s_.closures.base.dissipation);
+    std::visit(
+        [&](const auto& ex) {
+          using Em = std::decay_t<decltype(ex)>;
+          if constexpr (!std::is_same_v<Em, None>)
+            for (std::size_t c = 0; c < nc; ++c) {
+              const double t = std::max(th[c], 1e-12);  // slip production is singular at theta = 0
+              const auto st = state(c, t);
+              if constexpr (std::is_same_v<Em, fluctuation_exchange::ViscousDamping>) {
+                tsink_[c] += 3.0 * st.beta;  // linear in theta: exact
+              } else {
+                linearise(c, ex(st), kinetic::d_dtheta(ex, st), t);
+              }
+            }
+        },
+        s_.closures.exchange);
+    // Johnson-Jackson wall energy flux q_w into the side-wall cells (per volume q_w / dx): slip
+    // generation lagged (u_sl = cell-centre u_s along the wall), collisional loss linearised
+    if (s_.solids_johnson_jackson)
+      for (int j = 0; j < ny; ++j)
+        for (int i : {0, nx - 1}) {
+          const std::size_t c = cell(i, j);
+          wall::Args<Dual<double>> w;
+          w.alpha_s = std::clamp(alpha_[c], 0.0, a_cap);
+          w.alpha_max = s_.alpha_max;
+          w.rho_s = s_.rho_s;
+          w.g0 = g0[c];
+          w.theta = Dual<double>{std::max(th[c], 0.0), 1.0};
+          w.slip_wall = std::abs(vc(vs_, i, j));
+          w.specularity = s_.specularity;
+          w.e_w = s_.e_wall;
+          const Dual<double> gen = wall::JohnsonJacksonEnergyFlux{}(w);
+          wall::Args<Dual<double>> w0 = w;
+          w0.slip_wall = 0.0;
+          const Dual<double> loss = wall::JohnsonJacksonEnergyFlux{}(w0);  // <= 0
+          tsrc_[c] += (gen.v - loss.v) / dx_;
+          linearise(c, loss.v / dx_, loss.d / dx_, th[c]);
+          if (nx == 1) break;
+        }
+    // compression work -p_s div u_s
+    for (std::size_t c = 0; c < nc; ++c) {
+      const double w = pi1[c] * dvu[c];
+      if (w > 0) tsink_[c] += w;
+      else tsrc_[c] -= w * th[c];
+    }
+    // cell equations (times V), right side clipped at 0
+    double change = 0, scale = 1e-300;
+    for (std::size_t c = 0; c < nc; ++c) rhs[c] = std::max((rhs0[c] + tsrc_[c]) * V, 0.0);
+    if (!conduct) {
+      for (std::size_t c = 0; c < nc; ++c) {
+        const double a = std::max(alpha_[c], s_.alpha_floor);
+        const double next = rhs[c] / ((k32 * b.c0 * a + tsink_[c]) * V);
+        change = std::max(change, std::abs(next - th[c]));
+        scale = std::max(scale, next);
+        th[c] = next;
+      }
+    } else {
+      std::visit(
+          [&](const auto& cond) {
+            using Cm = std::decay_t<decltype(cond)>;
+            if constexpr (!std::is_same_v<Cm, None>)
+              for (std::size_t c = 0; c < nc; ++c) tkap_[c] = th[c] > 0 ? cond(state(c, th[c])) : 0.0;
+          },
+          s_.closures.conductivity);
+      for (std::size_t c = 0; c < nc; ++c)
+        ta_.diag[c] = (k32 * b.c0 * std::max(alpha_[c], s_.alpha_floor) + tsink_[c]) * V;
+      std::fill(ta_.east.begin(), ta_.east.end(), 0.0);
+      std::fill(ta_.north.begin(), ta_.north.end(), 0.0);
+      for (int j = 0; j < ny; ++j)
+        for (int i = 0; i + 1 < nx; ++i) {
+          const std::size_t c = cell(i, j);
+          const double t = 0.5 * (tkap_[c] + tkap_[c + 1]) * dy_ / dx_;
+          ta_.east[c] = t;
+          ta_.diag[c] += t;
+          ta_.diag[c + 1] += t;
+        }
+      for (int j = 0; j + 1 < ny; ++j)
+        for (int i = 0; i < nx; ++i) {
+          const std::size_t c = cell(i, j);
+          const double t = 0.5 * (tkap_[c] + tkap_[c + NX]) * dx_ / dy_;
+          ta_.north[c] = t;
+          ta_.diag[c] += t;
+          ta_.diag[c + NX] += t;
+        }
+      auto& x = twork_[8];  // solution buffer (warm start: the iterate)
+      x = th;
+      tpcg_.solve(ta_, rhs, x, 1e-12, 5000, 1e-200);
+      for (std::size_t c = 0; c < nc; ++c) {
+        const double next = std::max(x[c], 0.0);
+        change = std::max(change, std::abs(next - th[c]));
+        scale = std::max(scale, next);
+        th[c] = next;
+      }
+    }
+    if (change <= s_.theta_tol * scale) break;
+  }
+  last_t_iter_ = it + 1;
+  for (std::size_t c = 0; c < nc; ++c) theta_[c] = std::min(th[c], s_.theta_max);
+}
+
+void Grid2D::theta_algebraic() {
+  // Local equilibrium of the theta equation: production by the solids shear stress equals the
+  // collisional dissipation plus the viscous (drag) damping, with the compression work:
+  //   m1 x Sigma = gamma1 x^3 + pi1 div x^2 + 3 beta x^2,  x = sqrt(theta),
+  // m1 = mu_s(theta = 1) (kinetic-theory shear viscosity ~ sqrt(theta)), gamma1 = gamma_s(1)
+  // (~ theta^1.5), pi1 = p_s(1) (~ theta), 3 beta from fluctuation_exchange/viscous_damping,
+  // Sigma = 2 D':D'. The positive root of the quadratic in x; theta <= theta_max.
+  const int nx = s_.nx, ny = s_.ny;
+  const auto NXF = std::size_t(nx + 1);
+  const double a_cap = s_.alpha_max - 1e-6;
+  const fluctuation_exchange::ViscousDamping damping{};
+  std::visit(
+      [&](const auto& radial, const auto& kin, const auto& diss, const auto& visc) {
+        using K = std::decay_t<decltype(kin)>;
+        using Dm = std::decay_t<decltype(diss)>;
+        using Vm = std::decay_t<decltype(visc)>;
+        if constexpr (std::is_same_v<Dm, None> || std::is_same_v<Vm, None>) {
+          return;  // no local balance without dissipation and shear production: theta stays
+        } else {
+          auto uc = [&](int ii, int jj) {
+            const std::size_t w = std::size_t(ii) + NXF * std::size_t(jj);
+            return 0.5 * (us_[w] + us_[w + 1]);
+          };
+          auto vc = [&](int ii, int jj) {
+            const std::size_t s = cell(ii, jj);
+            return 0.5 * (vs_[s] + vs_[s + std::size_t(nx)]);
+          };
+          for (int j = 0; j < ny; ++j)
+            for (int i = 0; i < nx; ++i) {
+              const std::size_t c = cell(i, j);
+              const double al = std::min(alpha_[c], a_cap);
+              if (!(al > 1e-6)) {
+                theta_[c] = 0.0;
+                continue;
+              }
+              kinetic::State<double> st;
+              st.alpha_s = al;
+              st.rho_s = s_.rho_s;
+              st.d_p = s_.d_p;
+              st.theta = 1.0;
+              st.e = s_.e;
+              st.alpha_max = s_.alpha_max;
+              st.g0 = radial(radial_distribution::Args<double>{al, s_.alpha_max});
+              st.beta = beta_[c];
+              const double m1 = visc(st), gamma1 = diss(st), damp = -damping(st);
+              double pi1 = 0;
+              if constexpr (!std::is_same_v<K, None>) pi1 = kin(st);
+              const std::size_t xw = std::size_t(i) + NXF * std::size_t(j);
+              const double dudx = (us_[xw + 1] - us_[xw]) / dx_;
+              const double dvdy = (vs_[c + std::size_t(nx)] - vs_[c]) / dy_;
+              const int jm = std::max(j - 1, 0), jp = std::min(j + 1, ny - 1);
+              const int im = std::max(i - 1, 0), ip = std::min(i + 1, nx - 1);
+              const double dudy = (uc(i, jp) - uc(i, jm)) / (dy_ * double(jp - jm));
+              const double dvdx = (vc(ip, j) - vc(im, j)) / (dx_ * double(ip - im));
+              const double b = 0.5 * (dudy + dvdx), tr = dudx + dvdy;
+              const double sigma = 2.0 * std::max(dudx * dudx + dvdy * dvdy + 2 * b * b - tr * tr / 3.0, 0.0);
+              const double lin = pi1 * tr + damp;
+              const double x = (-lin + std::sqrt(lin * lin + 4 * gamma1 * m1 * sigma)) / (2 * gamma1);
+              theta_[c] = std::min(x * x, s_.theta_max);
+            }
+        }
+      },
+      s_.closures.base.radial, s_.closures.base.kinetic_pressure, s_.closures.base.dissipation,
+      s_.closures.shear_viscosity);
+}
+
+}  // namespace ktgf::solver::tfm
