@@ -8,18 +8,14 @@
 #include "ktgf/dissipation/garzo_dufty.hpp"
 #include "ktgf/dissipation/gtsh.hpp"
 #include "support/closure_checks.hpp"
+#include "support/kinetic_checks.hpp"
 
 using namespace ktgf;
 using namespace ktgf::dissipation;
 
 namespace {
-double cs(double a) { return (1 - a / 2) / std::pow(1 - a, 3); }
-template <class T> kinetic::State<T> state(T a, T th, T e, T g0) {
-  kinetic::State<T> s;
-  s.alpha_s = a; s.rho_s = T(2500); s.d_p = T(5e-4); s.theta = th; s.e = e; s.g0 = g0;
-  s.mu_g = T(1.8e-5); s.rho_g = T(1.2);
-  return s;
-}
+using test::kin::cs;
+using test::kin::state;
 double lun(double a, double th, double e) {  // 12 (1-e^2) g0 rho_s a^2 theta^1.5 / (d sqrt(pi))
   return 12 * (1 - e * e) * cs(a) * 2500 * a * a * std::pow(th, 1.5) / (5e-4 * std::sqrt(M_PI));
 }
@@ -88,51 +84,10 @@ template <class M> class GdGtshDissipation : public ::testing::Test {};
 using Models = ::testing::Types<GarzoDufty, Gtsh>;
 TYPED_TEST_SUITE(GdGtshDissipation, Models);
 
-TYPED_TEST(GdGtshDissipation, FiniteNonNegativeOverGrid) {
-  const TypeParam g{};
-  for (double a : {0.0, 1e-6, 0.05, 0.2, 0.4, 0.6})
-    for (double th : {1e-8, 1e-4, 1.0, 1e3})
-      for (double e : {0.0, 0.3, 0.7, 1.0})
-        for (double slip : {0.0, 2.0}) {
-          auto s = state(a, th, e, cs(a));
-          s.slip = slip;
-          const double v = g(s);
-          EXPECT_TRUE(std::isfinite(v));
-          EXPECT_GE(v, 0.0);
-        }
-}
+TYPED_TEST(GdGtshDissipation, FiniteNonNegativeOverGrid) { test::kin::expect_finite_non_negative_over_grid(TypeParam{}); }
 
-TYPED_TEST(GdGtshDissipation, BatchIsBitIdenticalToScalar) {
-  const TypeParam g{};
-  auto a = test::lin_samples(0.0, 0.6, 300);
-  auto th = test::log_samples(1e-8, 1e3, 300);
-  std::vector<kinetic::State<double>> s;
-  for (std::size_t i = 0; i < a.size(); ++i) {
-    s.push_back(state(a[i], th[i], 0.6, cs(a[i])));
-    s.back().slip = 0.3;
-  }
-  std::vector<double> out(s.size());
-  batch(g, std::span<const kinetic::State<double>>(s), std::span<double>(out));
-  for (std::size_t i = 0; i < s.size(); ++i) EXPECT_EQ(out[i], g(s[i]));
-}
+TYPED_TEST(GdGtshDissipation, BatchIsBitIdenticalToScalar) { test::kin::expect_batch_bit_identical(TypeParam{}, 0.3); }
 
-TYPED_TEST(GdGtshDissipation, ThetaDerivativeMatchesFiniteDifference) {
-  const TypeParam g{};
-  for (double th : {1e-6, 0.02, 50.0})
-    EXPECT_TRUE(test::derivative_matches(
-        [&](Dual<double> t) {
-          auto s = state<Dual<double>>(0.3, t, 0.85, cs(0.3));
-          s.slip = 1.0;
-          return g(s);
-        },
-        th));
-}
+TYPED_TEST(GdGtshDissipation, ThetaDerivativeMatchesFiniteDifference) { test::kin::expect_theta_derivative_matches(TypeParam{}, 0.3, {1e-6, 0.02, 50.0}); }
 
-TYPED_TEST(GdGtshDissipation, FloatAgreesWithDouble) {
-  const TypeParam g{};
-  auto sd = state(0.3, 0.1, 0.8, cs(0.3));
-  auto sf = state<float>(0.3f, 0.1f, 0.8f, float(cs(0.3)));
-  sd.slip = 0.5;
-  sf.slip = 0.5f;
-  EXPECT_LT(test::rel_diff(g(sf), g(sd)), 2e-5);
-}
+TYPED_TEST(GdGtshDissipation, FloatAgreesWithDouble) { test::kin::expect_float_agrees(TypeParam{}, 0.5); }

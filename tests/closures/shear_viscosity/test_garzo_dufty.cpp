@@ -9,18 +9,14 @@
 #include "ktgf/shear_viscosity/garzo_dufty.hpp"
 #include "ktgf/shear_viscosity/gtsh.hpp"
 #include "support/closure_checks.hpp"
+#include "support/kinetic_checks.hpp"
 
 using namespace ktgf;
 using namespace ktgf::shear_viscosity;
 
 namespace {
-double cs(double a) { return (1 - a / 2) / std::pow(1 - a, 3); }  // Carnahan-Starling g0
-template <class T> kinetic::State<T> state(T a, T th, T e, T g0) {
-  kinetic::State<T> s;
-  s.alpha_s = a; s.rho_s = T(2500); s.d_p = T(5e-4); s.theta = th; s.e = e; s.g0 = g0;
-  s.mu_g = T(1.8e-5); s.rho_g = T(1.2); s.slip = T(0);
-  return s;
-}
+using test::kin::cs;
+using test::kin::state;
 }  // namespace
 
 TEST(GarzoDuftyShear, DiluteElasticLimitIsChapmanEnskog) {
@@ -100,50 +96,12 @@ template <class M> class GdGtshShear : public ::testing::Test {};
 using Models = ::testing::Types<GarzoDufty, Gtsh>;
 TYPED_TEST_SUITE(GdGtshShear, Models);
 
-TYPED_TEST(GdGtshShear, FinitePositiveOverGrid) {
-  const TypeParam mu{};
-  for (double a : {0.0, 1e-6, 0.05, 0.2, 0.4, 0.6})
-    for (double th : {1e-8, 1e-4, 1.0, 1e3})
-      for (double e : {0.0, 0.3, 0.7, 1.0})
-        for (double slip : {0.0, 2.0}) {
-          auto s = state(a, th, e, cs(a));
-          s.slip = slip;
-          const double v = mu(s);
-          EXPECT_TRUE(std::isfinite(v)) << a << " " << th << " " << e;
-          EXPECT_GE(v, 0.0);
-        }
-}
+TYPED_TEST(GdGtshShear, FiniteNonNegativeOverGrid) { test::kin::expect_finite_non_negative_over_grid(TypeParam{}); }
 
-TYPED_TEST(GdGtshShear, BatchIsBitIdenticalToScalar) {
-  const TypeParam mu{};
-  auto a = test::lin_samples(0.0, 0.6, 400);
-  auto th = test::log_samples(1e-8, 1e3, 400);
-  auto e = test::lin_samples(0.0, 1.0, 400, 11);
-  std::vector<kinetic::State<double>> s;
-  for (std::size_t i = 0; i < a.size(); ++i) {
-    s.push_back(state(a[i], th[i], e[i], cs(a[i])));
-    s.back().slip = 1.5;
-  }
-  std::vector<double> out(s.size());
-  batch(mu, std::span<const kinetic::State<double>>(s), std::span<double>(out));
-  for (std::size_t i = 0; i < s.size(); ++i) EXPECT_EQ(out[i], mu(s[i]));
-}
+TYPED_TEST(GdGtshShear, BatchIsBitIdenticalToScalar) { test::kin::expect_batch_bit_identical(TypeParam{}, 1.5); }
 
 TYPED_TEST(GdGtshShear, ThetaDerivativeMatchesFiniteDifference) {
-  const TypeParam mu{};
-  for (double th : {1e-5, 0.05, 30.0})
-    EXPECT_TRUE(test::derivative_matches(
-        [&](Dual<double> t) {
-          auto s = state<Dual<double>>(0.25, t, 0.85, cs(0.25));
-          s.slip = 1.0;
-          return mu(s);
-        },
-        th, 1e-6));
+  test::kin::expect_theta_derivative_matches(TypeParam{}, 0.25, {1e-5, 0.05, 30.0}, 1e-6);
 }
 
-TYPED_TEST(GdGtshShear, FloatAgreesWithDouble) {
-  const TypeParam mu{};
-  auto sd = state(0.3, 0.1, 0.8, cs(0.3));
-  auto sf = state<float>(0.3f, 0.1f, 0.8f, float(cs(0.3)));
-  EXPECT_LT(test::rel_diff(mu(sf), mu(sd)), 2e-5);
-}
+TYPED_TEST(GdGtshShear, FloatAgreesWithDouble) { test::kin::expect_float_agrees(TypeParam{}, 0.0); }
