@@ -29,8 +29,8 @@ const char* usage =
     "                                           run a DEM scene; writes DIR/summary.json and DIR/series.csv\n"
     "  compare COMPARISON.json [--out DIR]      runs against a reference, closure selection -> DIR/report.json + SVGs\n"
     "  sweep SCENE.json --param K --values [..] --metric PATH [--reference finest|PATH] [--x value|inverse|PATH]\n"
-    "        (or sweep SWEEP.json) [--out DIR]  resolution ladder: cost, error, observed order -> DIR/sweep.json + SVGs\n"
-    "  stress SCENE.json --grid K=[..] ... [--max-seconds S] (or stress STRESS.json) [--out DIR]\n"
+    "        (or sweep SWEEP.json [--full]) [--out DIR]  resolution ladder: cost, error, observed order -> DIR/sweep.json + SVGs\n"
+    "  stress SCENE.json --grid K=[..] ... [--max-seconds S] (or stress STRESS.json [--full]) [--out DIR]\n"
     "                                           stress map: finite, bounded, conservative per point -> DIR/stress.json\n";
 
 std::string markdown_escape(std::string_view s) {

@@ -72,6 +72,22 @@ TEST(Sweep, BadInputNamesTheKey) {
   }
 }
 
+TEST(Sweep, FullBlockReplacesTheQuickKeysOnlyWhenAsked) {
+  const json s = {{"scene", "x.json"}, {"values", {1, 2}}, {"full", {{"values", {3, 4, 5}}, {"set", {{"t_end", 4.0}}}}}};
+  const json quick = with_full_block(s, false), full = with_full_block(s, true);
+  EXPECT_EQ(quick["values"], json({1, 2}));
+  EXPECT_FALSE(quick.contains("full"));
+  EXPECT_FALSE(quick.contains("set"));
+  EXPECT_EQ(full["values"], json({3, 4, 5}));
+  EXPECT_EQ(full["set"]["t_end"], 4.0);
+  EXPECT_FALSE(full.contains("full"));
+  EXPECT_THROW(with_full_block(json{{"full", 3}}, true), std::exception);
+  // the command line: --full on a scene file (no ladder) is refused with the reason
+  std::ostringstream out, err;
+  EXPECT_EQ(cmd_sweep({(fs::path(KTGF_SOURCE_DIR) / "harness" / "scenes" / "tfm_hcs.json").string(), "--full"}, out, err), 1);
+  EXPECT_NE(err.str().find("--full takes a sweep file"), std::string::npos) << err.str();
+}
+
 TEST(Stress, EveryPointRecordedNoneCrashes) {
   // Sedimentation: a suspension, a refused dense start (past alpha_min_friction) and a point cut
   // by the time limit: each one a record, the harness goes on.

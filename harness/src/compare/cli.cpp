@@ -73,9 +73,11 @@ int cmd_sweep(const std::vector<std::string>& args, std::ostream& out, std::ostr
     fs::path dir;
     json cli = json::object(), sets = json::array();
     json metric = json::object();
+    bool full = false;
     for (std::size_t i = 0; i < args.size(); ++i) {
       const bool more = i + 1 < args.size();
       if (args[i] == "--out" && more) dir = args[++i];
+      else if (args[i] == "--full") full = true;
       else if (args[i] == "--param" && more) cli["param"] = args[++i];
       else if (args[i] == "--values" && more) cli["values"] = parse_value(args[++i], "--values");
       else if (args[i] == "--metric" && more) metric["path"] = args[++i];
@@ -93,8 +95,10 @@ int cmd_sweep(const std::vector<std::string>& args, std::ostream& out, std::ostr
     }
     if (file.empty())
       throw Error("usage: ktgf sweep SCENE.json --param KEY --values [..] --metric PATH [--reference finest|PATH] "
-                  "[--x value|inverse|PATH] [--replicas K] [--set k=v] --out DIR   (or ktgf sweep SWEEP.json --out DIR)");
+                  "[--x value|inverse|PATH] [--replicas K] [--set k=v] --out DIR   (or ktgf sweep SWEEP.json [--full] --out DIR)");
     json spec = read_json_file(file);
+    if (full && !spec.contains("param")) throw Error("--full takes a sweep file (with a \"full\" block), not a scene file");
+    spec = with_full_block(std::move(spec), full);
     fs::path base = fs::path(file).parent_path();
     if (!spec.contains("param")) {  // a scene file: the sweep comes from the options
       json s = cli;
@@ -128,9 +132,11 @@ int cmd_stress(const std::vector<std::string>& args, std::ostream& out, std::ost
     fs::path dir;
     json grid = json::array(), sets = json::array();
     double max_s = 0;
+    bool full = false;
     for (std::size_t i = 0; i < args.size(); ++i) {
       const bool more = i + 1 < args.size();
       if (args[i] == "--out" && more) dir = args[++i];
+      else if (args[i] == "--full") full = true;
       else if (args[i] == "--grid" && more) {
         const std::string g = args[++i];
         const auto eq = g.find('=');
@@ -143,8 +149,10 @@ int cmd_stress(const std::vector<std::string>& args, std::ostream& out, std::ost
     }
     if (file.empty())
       throw Error("usage: ktgf stress SCENE.json --grid key=[..] [--grid ...] [--set k=v] [--max-seconds S] --out DIR "
-                  "(or ktgf stress STRESS.json --out DIR)");
+                  "(or ktgf stress STRESS.json [--full] --out DIR)");
     json spec = read_json_file(file);
+    if (full && !spec.contains("grid")) throw Error("--full takes a stress file (with a \"full\" block), not a scene file");
+    spec = with_full_block(std::move(spec), full);
     const fs::path base = fs::path(file).parent_path();
     if (!spec.contains("grid")) {
       json s = {{"scene", fs::absolute(file).string()}, {"grid", grid}};

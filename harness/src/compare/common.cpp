@@ -109,6 +109,15 @@ Table parse_csv(const std::string& text) {
   return t;
 }
 
+json with_full_block(json spec, bool full) {
+  if (full && spec.contains("full")) {
+    if (!spec["full"].is_object()) throw Error("\"full\" must be an object of replacement keys, got " + spec["full"].dump());
+    for (auto it = spec["full"].begin(); it != spec["full"].end(); ++it) spec[it.key()] = it.value();
+  }
+  spec.erase("full");
+  return spec;
+}
+
 std::string scene_hash(const json& scene) {
   std::uint64_t h = 14695981039346656037ull;
   for (unsigned char c : scene.dump()) {

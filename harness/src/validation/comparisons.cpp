@@ -118,11 +118,7 @@ Section scene_stress_section() {
     SectionResult r;
     const fs::path dir = fs::path(KTGF_SOURCE_DIR) / "harness" / "comparisons";
     for (const char* f : {"stress_dem_hcs.json", "stress_tfm_sedimentation.json"}) {
-      json spec = read_json_file(dir / f);
-      if (opt.full && spec.contains("full")) {
-        for (auto it = spec["full"].begin(); it != spec["full"].end(); ++it) spec[it.key()] = it.value();
-      }
-      spec.erase("full");
+      const json spec = with_full_block(read_json_file(dir / f), opt.full);
       const json rep = run_stress(spec, dir, opt.out_dir / "stress" / fs::path(f).stem());
       for (const auto& p : rep["points"]) {
         const std::string st = p["status"].get<std::string>();

@@ -25,10 +25,7 @@ Section sweeps_section() {
     const fs::path dir = fs::path(KTGF_SOURCE_DIR) / "harness" / "comparisons";
     for (const char* f : {"sweep_tfm_mms_grid.json", "sweep_tfm_mms_2d_grid.json", "sweep_tfm_bubbling_bed_grid.json"}) {
       if (!fs::exists(dir / f)) continue;
-      json spec = read_json_file(dir / f);
-      if (opt.full && spec.contains("full"))
-        for (auto it = spec["full"].begin(); it != spec["full"].end(); ++it) spec[it.key()] = it.value();
-      spec.erase("full");
+      const json spec = with_full_block(read_json_file(dir / f), opt.full);
       const json rep = run_sweep(spec, dir, opt.out_dir / "sweep" / fs::path(f).stem());
       for (const auto& m : rep["metrics"]) {
         bool finite = true;

@@ -74,6 +74,10 @@ json run_comparison(const json& comparison, const std::filesystem::path& base_di
 json run_comparison_file(const std::filesystem::path& file, const std::filesystem::path& out_dir,
                          std::ostream* log = nullptr);
 
+/// A sweep or stress spec with its "full" block (the long version: keys that replace the quick ones) merged in
+/// when `full`, and the block removed either way.
+json with_full_block(json spec, bool full);
+
 /// A sweep spec (schema of README): scene, set, param, values, metrics, ... -> DIR/sweep.json.
 json run_sweep(const json& spec, const std::filesystem::path& base_dir, const std::filesystem::path& out_dir,
                std::ostream* log = nullptr);
