@@ -11,10 +11,9 @@ const std::vector<QuickScene>& scene_list() {
   static const std::vector<QuickScene> s = {
       {"cfd_dem_settling.json", {"t_end_over_tau_p=6", "throughput_gas_steps=100"}},
       {"cfd_dem_packed_bed.json",
-       {"n_particles=300", "width_over_d=5", "t_settle=0.2", "t_hold=0.2", "average_fraction=0.5", "u_over_umf=[0.3, 0.6, 1.25]",
-        "throughput_gas_steps=10"}},
+       {"n_particles=600", "width_over_d=5", "t_settle=0.2", "u_over_umf=[0.3, 0.6, 1.25]", "throughput_gas_steps=10"}},
       {"cfd_dem_binary_bed.json",
-       {"n_particles=300", "width_over_d=5", "t_settle=0.2", "t_fluidise=0.6", "throughput_gas_steps=10"}},
+       {"n_particles=300", "width_over_d=5", "t_settle=0.2", "throughput_gas_steps=10"}},
   };
   return s;
 }

@@ -28,7 +28,7 @@ struct Rig {
   Eng e;
   GasColumn gas;
   std::unique_ptr<CfdDem<Eng>> cpl;
-  Rig(int n, double U, const Kernel& k, const std::string& drag, double spread = 0.0)
+  Rig(int n, double U, const Kernel& k, const std::string& drag, double spread = 0.0, const Kernel* voidage = nullptr)
       : gas([&] {
           GasColumnSetup s;
           s.cells = 20;
@@ -67,6 +67,10 @@ struct Rig {
     e.nl.set_skin(2e-4);
     CouplingOptions o;
     o.kernel = k;
+    if (voidage) {
+      o.voidage_kernel = *voidage;
+      o.separate_voidage_kernel = true;
+    }
     o.substeps = 10;
     cpl = std::make_unique<CfdDem<Eng>>(e, gas, DragLaw::from_id(drag, spread > 0), o);
     cpl->init();
@@ -114,6 +118,41 @@ TEST(Coupling, DepositedVolumeEqualsParticleVolume) {
     for (int c = 0; c < r.gas.cells(); ++c) vg += r.gas.eps_s[std::size_t(c)] * g.volume(GasColumn::cells_loc, c);
     EXPECT_NEAR(vg / vp - 1, 0.0, 1e-14) << k.name();
   }
+}
+
+// A separate voidage kernel: eps_s (and the particles' phi) come from the wide kernel's
+// stencils, the momentum exchange from the narrow one. The deposited volume is still the particle
+// volume, phi at a particle is the wide stencil's interpolation of eps_s, and the exchange books
+// still close to round-off; without the option the voidage kernel is the exchange kernel.
+TEST(Coupling, SeparateVoidageKernel) {
+  const Kernel narrow = Kernel::parse("hat", 1), wide = Kernel::parse("hat", 3);
+  {
+    CouplingOptions o;
+    o.kernel = narrow;
+    o.voidage_kernel = wide;
+    EXPECT_EQ(o.voidage().name(), narrow.name());  // off by default
+    o.separate_voidage_kernel = true;
+    EXPECT_EQ(o.voidage().name(), wide.name());
+  }
+  Rig r(96, 0.8, narrow, "drag/gidaspow", 0.2, &wide);
+  for (int s = 0; s < 20; ++s) {
+    r.cpl->step();
+    EXPECT_LT(r.cpl->books.last_residual, 1e-14) << "step " << s;
+  }
+  const Grid<1>& g = r.cpl->grid();
+  double vp = 0, vg = 0;
+  for (double v : r.cpl->vol) vp += v;
+  for (int c = 0; c < r.gas.cells(); ++c) vg += r.gas.eps_s[std::size_t(c)] * g.volume(GasColumn::cells_loc, c);
+  EXPECT_NEAR(vg / vp - 1, 0.0, 1e-14);
+  // just initialised (no substep yet): phi_p and eps_s belong to the current positions
+  Rig q(96, 0.8, narrow, "drag/gidaspow", 0.2, &wide);
+  int wide_support = 0;
+  for (std::size_t i = 0; i < q.e.p.size(); ++i) {
+    const auto st = stencil<1, 3>(wide, q.cpl->grid(), GasColumn::cells_loc, q.e.p, i);
+    EXPECT_NEAR(q.cpl->phi_p[i], std::min(std::max(st.interpolate(q.gas.eps_s), 1e-12), 0.9), 1e-15) << i;
+    wide_support = std::max(wide_support, st.n);
+  }
+  EXPECT_GE(wide_support, 5);  // the wide kernel really touched more than the narrow one's 2 cells
 }
 
 // Per-particle drag against the registry's evaluator of the same closure (an independent code
@@ -222,10 +261,15 @@ TEST(Scenes, SettlingTerminalVelocityTwoWay) {
 
 // Fixed bed below U_mf: the pressure drop against the catalogue's Ergun sum, the particle
 // momentum balance (dp + floor load = weight) and the exchange books (the U_mf comparison needs
-// fluidised points and is in the validation suite).
+// fluidised points and is in the validation suite, and in test_cfd_dem_beds.cpp). A bed of 200
+// particles is only ~7 d tall: with the scene's default kernel (hat over 2 cells of 1.5 d, chosen
+// for the fluidised points) the smeared top surface takes ~5 % off the fixed-bed dp, so this
+// fixed-bed-only check runs with cloud-in-cell on cells of 2 d.
 TEST(Scenes, PackedBedErgunPressureDrop) {
   const harness::RunOutput out = harness::run_scene(harness::resolve_scene({{"scene", "cfd_dem_packed_bed"},
                                                                             {"n_particles", 200},
+                                                                            {"kernel", {{"type", "hat"}, {"half_width_cells", 1}}},
+                                                                            {"cell_over_d", 2.0},
                                                                             {"width_over_d", 5.0},
                                                                             {"t_settle", 0.15},
                                                                             {"t_hold", 0.08},

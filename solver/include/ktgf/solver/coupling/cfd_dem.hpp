@@ -36,7 +36,15 @@
 namespace ktgf::solver::coupling {
 
 struct CouplingOptions {
-  Kernel kernel{};
+  Kernel kernel{};  ///< stencils of the momentum exchange (solids flux, drag, u_g, dp/dy at faces)
+  /// The kernel of the particle volume -> eps_s (cell fields: the gas voidage, the Sauter mean)
+  /// and back to the particles' phi of the drag law, when `separate_voidage_kernel`; otherwise
+  /// `kernel` (default: one kernel for everything). A voidage kernel wider than the exchange
+  /// kernel smooths the solids fraction over several particle diameters (the drag closures are
+  /// fits to averages over many particles) without widening the momentum stencils.
+  Kernel voidage_kernel{};
+  bool separate_voidage_kernel = false;
+  [[nodiscard]] const Kernel& voidage() const noexcept { return separate_voidage_kernel ? voidage_kernel : kernel; }
   int substeps = 20;  ///< DEM steps per gas step
   /// true: eps_g at the faces from the particle volume deposited with the face stencils (the
   /// stencils the particles' -V dp/dy is interpolated with), so that the pressure force on
@@ -105,7 +113,7 @@ class CfdDem {
   Grid<1> grid_;
   DragLaw drag_;
   CouplingOptions opt_;
-  std::vector<Stencil<1>> st_cell_, st_face_;
+  std::vector<Stencil<1>> st_cell_, st_face_;  // voidage kernel at cells, exchange kernel at faces
   std::vector<double> jy_, last_;
   std::vector<double> work_, sauter_;
   bool first_ = true;
@@ -132,7 +140,7 @@ class CfdDem {
     y_p.resize(n);
     work_.resize(n);
     for (std::size_t i = 0; i < n; ++i) {
-      st_cell_[i] = stencil<1, D>(opt_.kernel, grid_, GasColumn::cells_loc, p, i);
+      st_cell_[i] = stencil<1, D>(opt_.voidage(), grid_, GasColumn::cells_loc, p, i);
       st_face_[i] = stencil<1, D>(opt_.kernel, grid_, GasColumn::faces_loc, p, i);
       vol[i] = dem::Particles<D>::measure(p.r[i]);
     }

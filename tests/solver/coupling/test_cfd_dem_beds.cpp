@@ -1,0 +1,74 @@
+// The fluidised 1D CFD-DEM beds (issue 6) on their validation-quick versions: above U_mf the gas
+// pressure drop carries the buoyant bed weight within the scene's tol_weight, the floor takes
+// less than that, and the particles' momentum balance (gas dp + floor - lid - momentum rate =
+// weight) closes within tol_balance, recomputed here from the reported terms. Each run ~5 s (Release).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include "ktgf/harness/run.hpp"
+
+using ktgf::harness::json;
+
+namespace {
+
+json run(json user) {
+  const ktgf::harness::RunOutput out = ktgf::harness::run_scene(ktgf::harness::resolve_scene(user));
+  EXPECT_TRUE(out.summary["complete"].get<bool>());
+  for (const auto& c : out.summary["checks"])
+    EXPECT_TRUE(c["pass"].get<bool>()) << c["name"] << ": measured " << c["measured"] << " reference "
+                                       << c["reference"] << " tol " << c["tolerance"];
+  return out.summary;
+}
+
+double d(const json& j, const char* k) { return j.at(k).get<double>(); }
+
+/// The balance terms of a run record: dp + floor - lid - rate over the weight, and the floor share.
+void expect_balance(const json& r, double tol_weight, double tol_balance, const std::string& what) {
+  const double w = d(r, "bed_weight_per_area");
+  ASSERT_GT(w, 0.0);
+  const double dp = d(r, "pressure_drop_minus_head"), fl = d(r, "floor_load_per_area"), lid = d(r, "lid_load_per_area"),
+               rate = d(r, "momentum_rate_per_area");
+  EXPECT_NEAR(dp / w, 1.0, tol_weight) << what << ": the gas carries the weight";
+  EXPECT_GE(fl, 0.0) << what;
+  EXPECT_LT(fl / w, tol_weight) << what << ": the floor takes little of the fluidised bed";
+  EXPECT_NEAR((dp + fl - lid - rate) / w, 1.0, tol_balance) << what << ": momentum balance incl. the floor load";
+  EXPECT_NEAR((dp + fl - lid - rate) / w, d(r, "momentum_balance_over_weight"), 1e-12) << what;
+}
+
+}  // namespace
+
+// The packed-bed ladder of the validation quick version: fixed-bed points (Ergun) and 1.25 U_mf.
+TEST(CfdDemBeds, PackedBedFluidisedCarriesTheWeight) {
+  const json s = run({{"scene", "cfd_dem_packed_bed"},
+                      {"n_particles", 600},
+                      {"width_over_d", 5.0},
+                      {"t_settle", 0.2},
+                      {"u_over_umf", {0.3, 0.6, 1.25}},
+                      {"throughput_gas_steps", 2}});
+  const json& runs = s["results"]["runs"];
+  ASSERT_EQ(runs.size(), 3u);
+  const json& fl = runs[2];
+  EXPECT_DOUBLE_EQ(d(fl, "u_over_umf_predicted"), 1.25);
+  expect_balance(fl, 0.05, 0.03, "1.25 U_mf");
+  // the fixed-bed points: the floor carries weight - dp (no gas-carried weight missing)
+  for (int i = 0; i < 2; ++i) {
+    const json& r = runs[std::size_t(i)];
+    EXPECT_NEAR(d(r, "pressure_drop_minus_head") / d(r, "ergun_sum"), 1.0, 0.05) << "Ergun, point " << i;
+    EXPECT_NEAR(d(r, "momentum_balance_over_weight"), 1.0, 0.03) << "point " << i;
+  }
+  EXPECT_NEAR(d(s["results"], "u_mf_observed") / d(s["results"], "u_mf_predicted"), 1.0, 0.1);
+}
+
+TEST(CfdDemBeds, BinaryBedFluidisedCarriesTheWeight) {
+  const json s = run({{"scene", "cfd_dem_binary_bed"},
+                      {"n_particles", 300},
+                      {"width_over_d", 5.0},
+                      {"t_settle", 0.2},
+                      {"u_over_umf_heavy", 1.5},
+                      {"throughput_gas_steps", 2}});
+  const json& r = s["results"];
+  expect_balance(r["momentum_balance"], 0.05, 0.03, "binary bed at 1.5 U_mf,heavy");
+  EXPECT_GT(d(r, "segregation_index_fluidised_mean") - d(r, "segregation_index_settled"), 0.1);
+}
