@@ -18,6 +18,8 @@ const std::vector<QuickScene>& tfm_scene_list() {
       {"tfm_mms_2d.json", {}, {"grid_ladder=[8, 16, 32, 64]", "steps_ladder=[20, 40, 80, 160]"}},
       {"tfm_fluidization.json", {}, {}},
       {"tfm_homogeneous_shear.json", {}, {"alpha_s=[0.01, 0.05, 0.1, 0.2, 0.3, 0.4, 0.5, 0.55, 0.6]"}},
+      // granular Couette: quick = alpha_s = 0.3, both wall types (~ 3 s CPU); --full = 0.1, 0.3, 0.5
+      {"tfm_couette.json", {"alpha_s=[0.3]"}, {}},
       // 2D bubbling bed: quick = a 12 x 40 bed of half the size for 1.5 s (~ 1.5 s CPU); --full = the 30 x 200, 6 s
       {"tfm_bubbling_bed.json",
        {"nx=12", "ny=40", "width=0.075", "height=0.5", "bed_height=0.25", "t_end=1.5", "t_start_stats=0.5",

@@ -31,6 +31,9 @@ Grid2D::Grid2D(Grid2DSetup setup) : s_(std::move(setup)) {
   vs_ = vg_;
   pa_.resize(s_.nx, s_.ny);
   ca_.resize(s_.nx, s_.ny);
+  if (s_.periodic_x && s_.solids_flux_convection)
+    throw std::invalid_argument("two-fluid 2D: periodic_x is not implemented with solids_flux_convection");
+  pa_.periodic_x = ca_.periodic_x = ta_.periodic_x = s_.periodic_x;
 }
 
 void Grid2D::initialise(const std::vector<double>& alpha_s, double theta) {
@@ -80,9 +83,15 @@ void Grid2D::initialise(const std::vector<double>& alpha_s, const std::vector<do
   vg_ = v_g;
   const int nx = s_.nx, ny = s_.ny;
   for (int j = 0; j < ny; ++j) {
-    for (int i : {0, nx}) {
-      us_[std::size_t(i) + std::size_t(nx + 1) * std::size_t(j)] = 0.0;
-      ug_[std::size_t(i) + std::size_t(nx + 1) * std::size_t(j)] = 0.0;
+    const std::size_t w = std::size_t(nx + 1) * std::size_t(j), e = w + std::size_t(nx);
+    if (s_.periodic_x) {  // one face: the west copy is the unknown
+      us_[e] = us_[w];
+      ug_[e] = ug_[w];
+      continue;
+    }
+    for (std::size_t f : {w, e}) {
+      us_[f] = 0.0;
+      ug_[f] = 0.0;
     }
   }
   for (int i = 0; i < nx; ++i) {
@@ -106,6 +115,45 @@ double Grid2D::jj_wall_coefficient(std::size_t cb, std::size_t ct) const {
   w.specularity = s_.specularity;
   w.e_w = s_.e_wall;
   return wall::JohnsonJacksonShearStress{}(w);
+}
+
+double Grid2D::y_wall_factor(bool solids) const {
+  if (!solids) return s_.gas_no_slip ? 2.0 : 0.0;
+  return s_.solids_no_slip && !s_.solids_johnson_jackson ? 2.0 : 0.0;
+}
+
+std::vector<double> Grid2D::shear_stress_profile(bool solids) const {
+  // the x-momentum fluxes of momentum_step (grid2d_momentum.cpp) at the horizontal faces
+  const int nx = s_.nx, ny = s_.ny;
+  const auto NXF = std::size_t(nx + 1);
+  const std::vector<double>& u = solids ? us_ : ug_;
+  std::vector<double> tau(std::size_t(ny + 1), 0.0);
+  const int i0 = s_.periodic_x ? 0 : 1;
+  const double n_faces = double(nx - i0);
+  auto xf = [&](int i, int j) { return std::size_t(i) + NXF * std::size_t(j); };
+  for (int i = i0; i < nx; ++i) {
+    const std::size_t cl0 = cell(wrap_i(i - 1), 0), cr0 = cell(i, 0);
+    for (int j = 1; j < ny; ++j) {
+      const std::size_t cl = cell(wrap_i(i - 1), j), cr = cell(i, j);
+      // solids: the corner mean of the four cells; gas: mu_g alpha_g of the face below (the gas
+      // Laplacian takes its own face's mu_g alpha_g for all neighbours: not exactly conservative)
+      const double mu = solids ? 0.25 * (mus_[cl] + mus_[cr] + mus_[cl - std::size_t(nx)] + mus_[cr - std::size_t(nx)])
+                               : s_.mu_g * (1.0 - std::max(0.5 * (alpha_[cl - std::size_t(nx)] + alpha_[cr - std::size_t(nx)]),
+                                                            s_.alpha_floor));
+      tau[std::size_t(j)] += mu * (u[xf(i, j)] - u[xf(i, j - 1)]) / dy_ / n_faces;
+    }
+    if (!s_.moving_walls) continue;
+    const std::size_t clt = cell(wrap_i(i - 1), ny - 1), crt = cell(i, ny - 1);
+    auto wall = [&](std::size_t cl, std::size_t cr) {
+      const double as = std::max(0.5 * (alpha_[cl] + alpha_[cr]), s_.alpha_floor);
+      if (solids && s_.solids_johnson_jackson) return jj_wall_coefficient(cl, cr);
+      const double mu = solids ? 0.5 * (mus_[cl] + mus_[cr]) : s_.mu_g * (1.0 - as);
+      return s_.viscous ? y_wall_factor(solids) * mu / dy_ : 0.0;
+    };
+    tau[0] += wall(cl0, cr0) * (u[xf(i, 0)] - s_.u_wall_bottom) / n_faces;
+    tau[std::size_t(ny)] += wall(clt, crt) * (s_.u_wall_top - u[xf(i, ny - 1)]) / n_faces;
+  }
+  return tau;
 }
 
 Grid2D::Bdf Grid2D::bdf_coefficients(double dt) const {
@@ -132,8 +180,8 @@ double Grid2D::max_speed() const {
   for (double u : ug_) umax = std::max(umax, std::abs(u));
   for (double u : vg_) umax = std::max(umax, std::abs(u));
   for (int j = 0; j < ny; ++j)
-    for (int i = 1; i < nx; ++i)
-      if (std::max(alpha_[cell(i - 1, j)], alpha_[cell(i, j)]) > a_min)
+    for (int i = s_.periodic_x ? 0 : 1; i < nx; ++i)
+      if (std::max(alpha_[cell(wrap_i(i - 1), j)], alpha_[cell(i, j)]) > a_min)
         umax = std::max(umax, std::abs(us_[std::size_t(i) + NXF * std::size_t(j)]));
   for (int j = 1; j < ny; ++j)
     for (int i = 0; i < nx; ++i)

@@ -58,7 +58,8 @@ void Grid2D::closures_step() {
             const double ugc = 0.5 * (ug_[xw] + ug_[xe]), usc = 0.5 * (us_[xw] + us_[xe]);
             const double vgc = 0.5 * (vg_[ys] + vg_[yn]), vsc = 0.5 * (vs_[ys] + vs_[yn]);
             const double slip = std::hypot(ugc - usc, vgc - vsc);
-            beta_[c] = drag(drag::Args<double>{std::max(al, s_.alpha_floor), s_.rho_g, s_.mu_g, s_.d_p, slip});
+            beta_[c] = s_.drag ? drag(drag::Args<double>{std::max(al, s_.alpha_floor), s_.rho_g, s_.mu_g, s_.d_p, slip})
+                               : 0.0;
           }
       },
       s_.closures.base.drag);
@@ -96,10 +97,12 @@ void Grid2D::closures_step() {
                   return 0.5 * (vs_[s] + vs_[s + std::size_t(nx)]);
                 };
                 const int jm = std::max(j - 1, 0), jp = std::min(j + 1, ny - 1);
-                const int im = std::max(i - 1, 0), ip = std::min(i + 1, nx - 1);
+                const bool per = s_.periodic_x;
+                const int im = per ? wrap_i(i - 1) : std::max(i - 1, 0), ip = per ? wrap_i(i + 1) : std::min(i + 1, nx - 1);
+                const double span_x = per ? 2.0 : double(ip - im);
                 const double dudx = (us_[xe] - us_[xw]) / dx_, dvdy = (vs_[yn] - vs_[ys]) / dy_;
                 const double dudy = (uc(jp) - uc(jm)) / (dy_ * double(jp - jm));
-                const double dvdx = (vc(ip) - vc(im)) / (dx_ * double(ip - im));
+                const double dvdx = (vc(ip) - vc(im)) / (dx_ * span_x);
                 const double b = 0.5 * (dudy + dvdx), tr = dudx + dvdy;
                 const double dd = dudx * dudx + dvdy * dvdy + 2 * b * b - tr * tr / 3.0;
                 frictional::Args<double> fa;

@@ -25,7 +25,9 @@ void Stencil5::apply(const std::vector<double>& x, std::vector<double>& y) const
       const std::size_t c = row + i;
       double s = diag[c] * x[c];
       if (i + 1 < NX) s -= east[c] * x[c + 1];
+      else if (periodic_x) s -= east[c] * x[row];
       if (i > 0) s -= east[c - 1] * x[c - 1];
+      else if (periodic_x) s -= east[row + NX - 1] * x[row + NX - 1];
       if (j + 1 < NY) s -= north[c] * x[c + NX];
       if (j > 0) s -= north[c - NX] * x[c - NX];
       y[c] = s;
@@ -35,6 +37,8 @@ void Stencil5::apply(const std::vector<double>& x, std::vector<double>& y) const
 
 void Pcg5::factor(const Stencil5& a) {
   // Modified incomplete Cholesky, tau = 0.97, safety sigma = 0.25 (Bridson, Fluid Simulation, 2015).
+  // Periodic x: the wrap couplings (east of the last cell of a row) are left out of the factor (a
+  // weaker but still SPD preconditioner; the CG applies the full periodic operator).
   const double tau = 0.97, sigma = 0.25;
   const auto n = a.diag.size();
   const auto NX = std::size_t(a.nx);
@@ -50,7 +54,8 @@ void Pcg5::factor(const Stencil5& a) {
     if (c >= NX) {
       const std::size_t s = c - NX;
       const double ns = a.north[s] * inv_[s];
-      e -= ns * ns + tau * a.north[s] * a.east[s] * inv_[s] * inv_[s];
+      const double es = i + 1 < NX ? a.east[s] : 0.0;
+      e -= ns * ns + tau * a.north[s] * es * inv_[s] * inv_[s];
     }
     if (e < sigma * a.diag[c]) e = a.diag[c];
     inv_[c] = 1.0 / std::sqrt(e);

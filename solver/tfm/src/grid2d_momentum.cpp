@@ -30,6 +30,14 @@ void Grid2D::momentum_step(double dt) {
   auto xf = [&](int i, int j) { return std::size_t(i) + NXF * std::size_t(j); };
   auto yf = [&](int i, int j) { return std::size_t(i) + NX * std::size_t(j); };
   auto A = [&](int i, int j) { return alpha_[cell(i, j)]; };
+  // x-periodic: faces i = 0 .. nx-1 are the unknowns (face nx is face 0), cell and face indices wrap
+  const bool per = s_.periodic_x;
+  const int i_first = per ? 0 : 1;
+  auto wc = [&](int i) { return per ? wrap_i(i) : i; };
+  auto xfw = [&](int i, int j) { return xf(per ? wrap_i(i) : i, j); };
+  // moving bottom/top walls of the x-velocities: the no-slip factor (2: ghost 2 U_w - u) per phase
+  const bool mwalls = s_.moving_walls;
+  const double gas_ywall = y_wall_factor(false), sol_ywall = y_wall_factor(true);
 
   // Face arrays (x-faces then y-faces): predictors, sensitivities, fractions.
   const std::size_t nxf = ug_.size(), nyf = vg_.size();
@@ -90,10 +98,10 @@ void Grid2D::momentum_step(double dt) {
     return f;
   };
 
-  // ---- x-faces (internal i = 1..nx-1) --------------------------------------------------------
+  // ---- x-faces (internal i = 1..nx-1; periodic: 0..nx-1) -----------------------------------
   for (int j = 0; j < ny; ++j)
-    for (int i = 1; i < nx; ++i) {
-      const std::size_t F = xf(i, j), cl = cell(i - 1, j), cr = cell(i, j);
+    for (int i = i_first; i < nx; ++i) {
+      const std::size_t F = xf(i, j), cl = cell(wc(i - 1), j), cr = cell(i, j);
       const double as = std::max(0.5 * (alpha_[cl] + alpha_[cr]), s_.alpha_floor), ag = 1.0 - as;
       const double beta = 0.5 * (beta_[cl] + beta_[cr]);
       double a_g = rg * ag * c0 + beta, a_s = rs * as * c0 + beta;
@@ -105,8 +113,8 @@ void Grid2D::momentum_step(double dt) {
       // convection u du/dx + v du/dy, first-order upwind, explicit
       auto conv = [&](const std::vector<double>& u, const std::vector<double>& v) {
         const double uf = u[F];
-        const double vf = 0.25 * (v[yf(i - 1, j)] + v[yf(i, j)] + v[yf(i - 1, j + 1)] + v[yf(i, j + 1)]);
-        const double dudx = uf > 0 ? (uf - u[xf(i - 1, j)]) / dx_ : (u[xf(i + 1, j)] - uf) / dx_;
+        const double vf = 0.25 * (v[yf(wc(i - 1), j)] + v[yf(i, j)] + v[yf(wc(i - 1), j + 1)] + v[yf(i, j + 1)]);
+        const double dudx = uf > 0 ? (uf - u[xfw(i - 1, j)]) / dx_ : (u[xf(i + 1, j)] - uf) / dx_;
         double dudy = 0;
         if (vf > 0 && j > 0) dudy = (uf - u[xf(i, j - 1)]) / dy_;
         else if (vf < 0 && j + 1 < ny) dudy = (u[xf(i, j + 1)] - uf) / dy_;
@@ -130,7 +138,7 @@ void Grid2D::momentum_step(double dt) {
       if (visc) {
         // div(mu grad u): east/west cell viscosities, north/south corner means; top/bottom zero gradient
         auto lap = [&](const std::vector<double>& u, double mw, double me, double ms, double mn, double& diag) {
-          double s = me * u[xf(i + 1, j)] / (dx_ * dx_) + mw * u[xf(i - 1, j)] / (dx_ * dx_);
+          double s = me * u[xf(i + 1, j)] / (dx_ * dx_) + mw * u[xfw(i - 1, j)] / (dx_ * dx_);
           diag += (me + mw) / (dx_ * dx_);
           if (j + 1 < ny) {
             s += mn * u[xf(i, j + 1)] / (dy_ * dy_);
@@ -147,17 +155,30 @@ void Grid2D::momentum_step(double dt) {
         b_g += lap(ug_, mg, mg, mg, mg, dg);
         auto corner = [&](int jj) {
           if (jj < 0 || jj >= ny) return 0.0;
-          return 0.25 * (mus_[cell(i - 1, jj)] + mus_[cell(i, jj)] +
-                         mus_[cell(i - 1, std::clamp(jj + 1, 0, ny - 1))] + mus_[cell(i, std::clamp(jj + 1, 0, ny - 1))]);
+          return 0.25 * (mus_[cell(wc(i - 1), jj)] + mus_[cell(i, jj)] +
+                         mus_[cell(wc(i - 1), std::clamp(jj + 1, 0, ny - 1))] + mus_[cell(i, std::clamp(jj + 1, 0, ny - 1))]);
         };
         b_s += lap(us_, mus_[cl], mus_[cr], corner(j - 1), corner(j), ds);
+        if (mwalls && (j == 0 || j + 1 == ny)) {
+          // the moving wall half a cell away: flux f mu (U_w - u) / dy, f = 2 no-slip, 0 free slip
+          const double uw = j == 0 ? s_.u_wall_bottom : s_.u_wall_top;
+          const double kg = gas_ywall * mg / (dy_ * dy_), ks = sol_ywall * 0.5 * (mus_[cl] + mus_[cr]) / (dy_ * dy_);
+          dg += kg, b_g += kg * uw;
+          ds += ks, b_s += ks * uw;
+        }
         a_g += dg;
         a_s += ds;
       }
+      if (mwalls && jj && (j == 0 || j + 1 == ny)) {
+        // Johnson-Jackson partial slip on the moving wall: tau_w = c (u_s - U_w), implicit in u_s
+        const double cw = jj_wall_coefficient(cl, cr) / dy_;
+        a_s += cw;
+        b_s += cw * (j == 0 ? s_.u_wall_bottom : s_.u_wall_top);
+      }
       // TVD face fractions upwind of the previous velocities
-      auto line = [&](int k) { return A(k, j); };
-      const double asp = std::max(tvd(line, nx, i - 1, us_[F] > 0), 0.0);
-      const double agp = 1.0 - std::max(tvd(line, nx, i - 1, ug_[F] > 0), 0.0);
+      auto line = [&](int k) { return A(wc(k), j); };
+      const double asp = std::max(tvd(line, nx, i - 1, us_[F] > 0, per), 0.0);
+      const double agp = 1.0 - std::max(tvd(line, nx, i - 1, ug_[F] > 0, per), 0.0);
       const Face f = eliminate(ag, as, a_g, a_s, beta, b_g, b_s, agp, asp);
       ugx[F] = f.ug, usx[F] = f.us, cgx[F] = f.cg, csx[F] = f.cs, cfx[F] = f.cf, agx[F] = agp, asx[F] = asp;
     }
@@ -185,8 +206,8 @@ void Grid2D::momentum_step(double dt) {
         if (vf > 0) dvdy = (vf - v[yf(i, j - 1)]) / dy_;
         else dvdy = top ? 0.0 : (v[yf(i, j + 1)] - vf) / dy_;
         double dvdx = 0;
-        if (uf > 0 && i > 0) dvdx = (vf - v[yf(i - 1, j)]) / dx_;
-        else if (uf < 0 && i + 1 < nx) dvdx = (v[yf(i + 1, j)] - vf) / dx_;
+        if (uf > 0 && (i > 0 || per)) dvdx = (vf - v[yf(wc(i - 1), j)]) / dx_;
+        else if (uf < 0 && (i + 1 < nx || per)) dvdx = (v[yf(wc(i + 1), j)] - vf) / dx_;
         return vf * dvdy + uf * dvdx;
       };
       if (s_.convection) {
@@ -216,12 +237,12 @@ void Grid2D::momentum_step(double dt) {
           }
           s += ms * v[yf(i, j - 1)] / (dy_ * dy_);
           diag += ms / (dy_ * dy_);
-          if (i + 1 < nx) {
-            s += me * v[yf(i + 1, j)] / (dx_ * dx_);
+          if (i + 1 < nx || per) {
+            s += me * v[yf(wc(i + 1), j)] / (dx_ * dx_);
             diag += me / (dx_ * dx_);
           } else diag += wall * me / (dx_ * dx_);
-          if (i > 0) {
-            s += mw * v[yf(i - 1, j)] / (dx_ * dx_);
+          if (i > 0 || per) {
+            s += mw * v[yf(wc(i - 1), j)] / (dx_ * dx_);
             diag += mw / (dx_ * dx_);
           } else diag += wall * mw / (dx_ * dx_);
           return s;
@@ -232,16 +253,16 @@ void Grid2D::momentum_step(double dt) {
         a_g += dg;
         if (!top) {
           auto corner = [&](int ii) {
-            const int i0 = std::clamp(ii, 0, nx - 1), i1 = std::clamp(ii + 1, 0, nx - 1);
+            const int i0 = per ? wrap_i(ii) : std::clamp(ii, 0, nx - 1), i1 = per ? wrap_i(ii + 1) : std::clamp(ii + 1, 0, nx - 1);
             return 0.25 * (mus_[cell(i0, j - 1)] + mus_[cell(i1, j - 1)] + mus_[cell(i0, j)] + mus_[cell(i1, j)]);
           };
           double ds = 0;
-          b_s += lap(vs_, mus_[cb], mus_[ct], i > 0 ? corner(i - 1) : mus_[cb], i + 1 < nx ? corner(i) : mus_[cb],
-                     sol_wall, ds);
+          b_s += lap(vs_, mus_[cb], mus_[ct], i > 0 || per ? corner(i - 1) : mus_[cb],
+                     i + 1 < nx || per ? corner(i) : mus_[cb], sol_wall, ds);
           a_s += ds;
         }
       }
-      if (jj && !top && (i == 0 || i + 1 == nx)) a_s += jj_wall_coefficient(cb, ct) / dx_;
+      if (jj && !top && !per && (i == 0 || i + 1 == nx)) a_s += jj_wall_coefficient(cb, ct) / dx_;
       if (top) {
         // gas outlet: solids at rest on the face (a wall for them), gas momentum alone
         const double agp = 1.0 - alpha_[cb];
@@ -268,8 +289,8 @@ void Grid2D::momentum_step(double dt) {
   std::fill(pa_.east.begin(), pa_.east.end(), 0.0);
   std::fill(pa_.north.begin(), pa_.north.end(), 0.0);
   for (int j = 0; j < ny; ++j)
-    for (int i = 1; i < nx; ++i) {
-      const std::size_t F = xf(i, j), cl = cell(i - 1, j), cr = cell(i, j);
+    for (int i = i_first; i < nx; ++i) {
+      const std::size_t F = xf(i, j), cl = cell(wc(i - 1), j), cr = cell(i, j);
       const double T = (agx[F] * cgx[F] + asx[F] * csx[F]) * dy_ / dx_;
       const double Fs = (agx[F] * ugx[F] + asx[F] * usx[F]) * dy_;
       pa_.diag[cl] += T;
@@ -302,9 +323,9 @@ void Grid2D::momentum_step(double dt) {
 
   // ---- velocities from the pressure ---------------------------------------------------------
   for (int j = 0; j < ny; ++j)
-    for (int i = 1; i < nx; ++i) {
+    for (int i = i_first; i < nx; ++i) {
       const std::size_t F = xf(i, j);
-      const double g = (p_[cell(i, j)] - p_[cell(i - 1, j)]) / dx_;
+      const double g = (p_[cell(i, j)] - p_[cell(wc(i - 1), j)]) / dx_;
       ug_[F] = ugx[F] - cgx[F] * g;
       us_[F] = usx[F] - csx[F] * g;
     }
@@ -340,8 +361,8 @@ void Grid2D::momentum_step(double dt) {
   std::fill(ca_.north.begin(), ca_.north.end(), 0.0);
   std::fill(ca_.diag.begin(), ca_.diag.end(), 1.0);
   for (int j = 0; j < ny; ++j)
-    for (int i = 1; i < nx; ++i) {
-      const std::size_t F = xf(i, j), cl = cell(i - 1, j), cr = cell(i, j);
+    for (int i = i_first; i < nx; ++i) {
+      const std::size_t F = xf(i, j), cl = cell(wc(i - 1), j), cr = cell(i, j);
       const double fl = asx[F] * us_[F] * dy_ * dte / V;
       r[cl] -= fl;
       r[cr] += fl;
@@ -376,8 +397,8 @@ void Grid2D::momentum_step(double dt) {
   dal = r;
   for (std::size_t c = 0; c < nc; ++c) q[c] = sg[c] * zc_[c];
   for (int j = 0; j < ny; ++j)
-    for (int i = 1; i < nx; ++i) {
-      const std::size_t F = xf(i, j), cl = cell(i - 1, j), cr = cell(i, j);
+    for (int i = i_first; i < nx; ++i) {
+      const std::size_t F = xf(i, j), cl = cell(wc(i - 1), j), cr = cell(i, j);
       const double d = q[cr] - q[cl];
       dal[cl] += tx[F] * d;
       dal[cr] -= tx[F] * d;
@@ -396,12 +417,17 @@ void Grid2D::momentum_step(double dt) {
       vg_[F] -= asy[F] * dvs / agy[F];
     }
   for (std::size_t c = 0; c < nc; ++c) alpha_[c] += dal[c];
+  if (per)
+    for (int j = 0; j < ny; ++j) {  // the east copy of the periodic face
+      ug_[xf(nx, j)] = ug_[xf(0, j)];
+      us_[xf(nx, j)] = us_[xf(0, j)];
+    }
   if (s_.theta_mode == ThetaMode::transport) {
     // the solids volume fluxes of the step (walls: zero), for the theta advection
     fsx_.assign(nxf, 0.0);
     fsy_.assign(nyf, 0.0);
     for (int j = 0; j < ny; ++j)
-      for (int i = 1; i < nx; ++i) fsx_[xf(i, j)] = asx[xf(i, j)] * us_[xf(i, j)];
+      for (int i = i_first; i < nx; ++i) fsx_[xf(i, j)] = asx[xf(i, j)] * us_[xf(i, j)];
     for (int j = 1; j < ny; ++j)
       for (int i = 0; i < nx; ++i) fsy_[yf(i, j)] = asy[yf(i, j)] * vs_[yf(i, j)];
   }
@@ -411,8 +437,8 @@ void Grid2D::momentum_step(double dt) {
   for (int j = 0; j < ny; ++j)
     for (int i = 0; i < nx; ++i) {
       auto fx = [&](int ii) {
-        if (ii == 0 || ii == nx) return 0.0;
-        const std::size_t F = xf(ii, j);
+        if (!per && (ii == 0 || ii == nx)) return 0.0;
+        const std::size_t F = xf(ii == nx ? 0 : ii, j);
         return agx[F] * ug_[F] + asx[F] * us_[F];
       };
       auto fy = [&](int jj) {

@@ -39,14 +39,16 @@ void Grid2D::theta_transport(double dt) {
     rhs0[c] = bdf2 ? k32 * (b.c1 * alpha_n_[c] * theta_n_[c] - b.c2 * alpha_prev_[c] * theta_prev_[c])
                    : k32 * b.c0 * alpha_n_[c] * theta_n_[c];
   const std::vector<double>& tn = theta_n_;
+  const bool per = s_.periodic_x;
+  auto wc = [&](int i) { return per ? wrap_i(i) : i; };
   for (int j = 0; j < ny; ++j)
-    for (int i = 1; i < nx; ++i) {
+    for (int i = per ? 0 : 1; i < nx; ++i) {
       const std::size_t F = std::size_t(i) + NXF * std::size_t(j);
       const double m = fsx_[F];
       if (m == 0.0) continue;
-      auto line = [&](int k) { return tn[cell(k, j)]; };
-      const double q = k32 * m * std::max(tvd(line, nx, i - 1, m > 0), 0.0) / dx_;
-      rhs0[cell(i - 1, j)] -= q;
+      auto line = [&](int k) { return tn[cell(wc(k), j)]; };
+      const double q = k32 * m * std::max(tvd(line, nx, i - 1, m > 0, per), 0.0) / dx_;
+      rhs0[cell(wc(i - 1), j)] -= q;
       rhs0[cell(i, j)] += q;
     }
   for (int j = 1; j < ny; ++j)
@@ -77,9 +79,10 @@ void Grid2D::theta_transport(double dt) {
       const double dudx = (us_[xw + 1] - us_[xw]) / dx_;
       const double dvdy = (vs_[c + NX] - vs_[c]) / dy_;
       const int jm = std::max(j - 1, 0), jp = std::min(j + 1, ny - 1);
-      const int im = std::max(i - 1, 0), ip = std::min(i + 1, nx - 1);
+      const int im = per ? wrap_i(i - 1) : std::max(i - 1, 0), ip = per ? wrap_i(i + 1) : std::min(i + 1, nx - 1);
+      const double span_x = per ? 2.0 : double(ip - im);
       const double dudy = (uc(us_, i, jp) - uc(us_, i, jm)) / (dy_ * double(jp - jm));
-      const double dvdx = (vc(vs_, ip, j) - vc(vs_, im, j)) / (dx_ * double(ip - im));
+      const double dvdx = (vc(vs_, ip, j) - vc(vs_, im, j)) / (dx_ * span_x);
       const double bb = 0.5 * (dudy + dvdx), tr = dudx + dvdy;
       sig[c] = 2.0 * std::max(dudx * dudx + dvdy * dvdy + 2 * bb * bb - tr * tr / 3.0, 0.0);
       dvu[c] = tr;
@@ -174,7 +177,7 @@ void Grid2D::theta_transport(double dt) {
         s_.closures.exchange);
     // Johnson-Jackson wall energy flux q_w into the side-wall cells (per volume q_w / dx): slip
     // generation lagged (u_sl = cell-centre u_s along the wall), collisional loss linearised
-    if (s_.solids_johnson_jackson)
+    if (s_.solids_johnson_jackson && !per)
       for (int j = 0; j < ny; ++j)
         for (int i : {0, nx - 1}) {
           const std::size_t c = cell(i, j);
@@ -194,6 +197,28 @@ void Grid2D::theta_transport(double dt) {
           tsrc_[c] += (gen.v - loss.v) / dx_;
           linearise(c, loss.v / dx_, loss.d / dx_, th[c]);
           if (nx == 1) break;
+        }
+    // the same on the moving bottom/top walls (moving_walls): slip u_s - U_w at the wall cell's
+    // centre, per volume q_w / dy
+    if (s_.solids_johnson_jackson && s_.moving_walls)
+      for (int i = 0; i < nx; ++i)
+        for (int j : {0, ny - 1}) {
+          const std::size_t c = cell(i, j);
+          wall::Args<Dual<double>> w;
+          w.alpha_s = std::clamp(alpha_[c], 0.0, a_cap);
+          w.alpha_max = s_.alpha_max;
+          w.rho_s = s_.rho_s;
+          w.g0 = g0[c];
+          w.theta = Dual<double>{std::max(th[c], 0.0), 1.0};
+          w.slip_wall = std::abs(uc(us_, i, j) - (j == 0 ? s_.u_wall_bottom : s_.u_wall_top));
+          w.specularity = s_.specularity;
+          w.e_w = s_.e_wall;
+          const Dual<double> gen = wall::JohnsonJacksonEnergyFlux{}(w);
+          wall::Args<Dual<double>> w0 = w;
+          w0.slip_wall = 0.0;
+          const Dual<double> loss = wall::JohnsonJacksonEnergyFlux{}(w0);  // <= 0
+          tsrc_[c] += (gen.v - loss.v) / dy_;
+          linearise(c, loss.v / dy_, loss.d / dy_, th[c]);
         }
     // compression work -p_s div u_s
     for (std::size_t c = 0; c < nc; ++c) {
@@ -225,12 +250,12 @@ void Grid2D::theta_transport(double dt) {
       std::fill(ta_.east.begin(), ta_.east.end(), 0.0);
       std::fill(ta_.north.begin(), ta_.north.end(), 0.0);
       for (int j = 0; j < ny; ++j)
-        for (int i = 0; i + 1 < nx; ++i) {
-          const std::size_t c = cell(i, j);
-          const double t = 0.5 * (tkap_[c] + tkap_[c + 1]) * dy_ / dx_;
+        for (int i = 0; i + 1 < nx || (per && i < nx); ++i) {
+          const std::size_t c = cell(i, j), ce = cell(wc(i + 1), j);
+          const double t = 0.5 * (tkap_[c] + tkap_[ce]) * dy_ / dx_;
           ta_.east[c] = t;
           ta_.diag[c] += t;
-          ta_.diag[c + 1] += t;
+          ta_.diag[ce] += t;
         }
       for (int j = 0; j + 1 < ny; ++j)
         for (int i = 0; i < nx; ++i) {
@@ -307,9 +332,11 @@ void Grid2D::theta_algebraic() {
               const double dudx = (us_[xw + 1] - us_[xw]) / dx_;
               const double dvdy = (vs_[c + std::size_t(nx)] - vs_[c]) / dy_;
               const int jm = std::max(j - 1, 0), jp = std::min(j + 1, ny - 1);
-              const int im = std::max(i - 1, 0), ip = std::min(i + 1, nx - 1);
+              const bool per = s_.periodic_x;
+              const int im = per ? wrap_i(i - 1) : std::max(i - 1, 0), ip = per ? wrap_i(i + 1) : std::min(i + 1, nx - 1);
+              const double span_x = per ? 2.0 : double(ip - im);
               const double dudy = (uc(i, jp) - uc(i, jm)) / (dy_ * double(jp - jm));
-              const double dvdx = (vc(ip, j) - vc(im, j)) / (dx_ * double(ip - im));
+              const double dvdx = (vc(ip, j) - vc(im, j)) / (dx_ * span_x);
               const double b = 0.5 * (dudy + dvdx), tr = dudx + dvdy;
               const double sigma = 2.0 * std::max(dudx * dudx + dvdy * dvdy + 2 * b * b - tr * tr / 3.0, 0.0);
               const double lin = pi1 * tr + damp;

@@ -31,6 +31,13 @@ void MultigridPcg5::setup(const Stencil5& a) {
       if (j + 1 < ny) f.cn[c] = a.north[s];
       if (j > 0) f.cs[c] = a.north[s - NX];
     }
+  f.px = a.periodic_x;
+  if (f.px)
+    for (int j = 0; j < ny; ++j) {
+      const double w = a.east[NX - 1 + NX * std::size_t(j)];
+      f.cw[f.at(0, j)] = w;
+      f.ce[f.at(nx - 1, j)] = w;
+    }
   for (int j = 0; j < ny; ++j)
     for (int i = 0; i < nx; ++i) {
       const std::size_t c = f.at(i, j);
@@ -56,7 +63,8 @@ void MultigridPcg5::coarsen(std::size_t l) {
       sxm += std::abs(f.ce[c]);
       sym += std::abs(f.cn[c]);
     }
-  if (nx > 1) sxm /= double(nx - 1) * double(ny);
+  if (f.px) sxm /= double(nx) * double(ny);
+  else if (nx > 1) sxm /= double(nx - 1) * double(ny);
   if (ny > 1) sym /= double(nx) * double(ny - 1);
   const bool do_x = nx >= 2 && !(sym > opt_.semi_ratio * sxm);
   const bool do_y = ny >= 2 && !(sxm > opt_.semi_ratio * sym);
@@ -70,6 +78,7 @@ void MultigridPcg5::coarsen(std::size_t l) {
   Level& fine = lv_[l];  // re-fetch: emplace_back may have moved the levels
   Level& c = lv_.back();
   allocate(c, cx, cy);
+  c.px = fine.px && cx > 1;
   // Galerkin P^T A P with piecewise-constant P
   for (int j = 0; j < ny; ++j) {
     const int J = fine.mapy[std::size_t(j)];
@@ -85,6 +94,15 @@ void MultigridPcg5::coarsen(std::size_t l) {
         } else {
           c.ce[C] += e;
           c.cw[c.at(I2, J)] += e;
+        }
+      } else if (fine.px) {
+        // the wrap edge: last aggregate -> first (one aggregate left: internal, into the diagonal)
+        const double e = fine.ce[s];
+        if (c.px) {
+          c.ce[C] += e;
+          c.cw[c.at(0, J)] += e;
+        } else {
+          c.diag[C] -= 2 * e;
         }
       }
       if (j + 1 < ny) {
@@ -108,7 +126,7 @@ void MultigridPcg5::coarsen(std::size_t l) {
 
 void MultigridPcg5::factor_coarsest() {
   const Level& l = lv_.back();
-  transposed_ = l.nx > l.ny;
+  transposed_ = !l.px && l.nx > l.ny;  // periodic: row-major, the wrap coupling stays in the band
   const int fast = transposed_ ? l.ny : l.nx, slow = transposed_ ? l.nx : l.ny;
   bw_ = fast;
   const int n = fast * slow, w = bw_ + 1;
@@ -124,6 +142,7 @@ void MultigridPcg5::factor_coarsest() {
       L(k, k) = l.diag[c];
       if (f > 0) L(k, k - 1) = -(transposed_ ? l.cs[c] : l.cw[c]);
       if (s > 0) L(k, k - bw_) = -(transposed_ ? l.cw[c] : l.cs[c]);
+      if (l.px && f == fast - 1) L(k, k - (fast - 1)) -= l.ce[c];  // wrap (fast = 2: adds to the west)
     }
   for (int k = 0; k < n; ++k) {
     const int t0 = std::max(0, k - bw_);
@@ -162,7 +181,16 @@ void MultigridPcg5::solve_coarsest() {
   for (int k = 0; k < n; ++k) l.x[cell(k)] = cb_[std::size_t(k)];
 }
 
+void MultigridPcg5::wrap_halo(const Level& l, std::vector<double>& v) const {
+  if (!l.px) return;
+  for (int j = 0; j < l.ny; ++j) {
+    v[l.at(-1, j)] = v[l.at(l.nx - 1, j)];
+    v[l.at(l.nx, j)] = v[l.at(0, j)];
+  }
+}
+
 void MultigridPcg5::sweep(Level& l, int colour) const {
+  wrap_halo(l, l.x);
   const std::size_t sx = std::size_t(l.sx);
   double* x = l.x.data();
   const double *b = l.b.data(), *inv = l.inv.data(), *cw = l.cw.data(), *ce = l.ce.data(), *cs = l.cs.data(),
@@ -189,6 +217,7 @@ void MultigridPcg5::apply_padded(const Level& l, const std::vector<double>& xv, 
 }
 
 void MultigridPcg5::residual(Level& l) const {
+  wrap_halo(l, l.x);
   apply_padded(l, l.x, l.r);
   for (int j = 0; j < l.ny; ++j) {
     const std::size_t row = l.at(0, j);
@@ -280,6 +309,7 @@ int MultigridPcg5::solve(const Stencil5& a, const std::vector<double>& b, std::v
       r_[c] = b[s];
       bnorm += b[s] * b[s];
     }
+  wrap_halo(f, x_);
   apply_padded(f, x_, q_);
   double rnorm = 0;
   for (std::size_t c = 0; c < n; ++c) {
@@ -303,6 +333,7 @@ int MultigridPcg5::solve(const Stencil5& a, const std::vector<double>& b, std::v
     for (std::size_t c = 0; c < n; ++c) rz += r_[c] * z_[c];
     while (it < max_iter) {
       ++it;
+      wrap_halo(f, p_);
       apply_padded(f, p_, q_);
       double pq = 0;
       for (std::size_t c = 0; c < n; ++c) pq += p_[c] * q_[c];

@@ -125,6 +125,23 @@ struct Grid2DSetup {
   bool solids_johnson_jackson = false;
   double specularity = 0.5;         ///< specularity coefficient phi' of the JJ walls [1]
   double e_wall = 0.9;              ///< particle-wall restitution of the JJ walls [1]
+  /// x-periodic (off: side walls): the faces i = 0 and i = nx are one face, every stencil, the TVD
+  /// fluxes, the conduction and both pressure solvers wrap around in x. Not with
+  /// solids_flux_convection.
+  bool periodic_x = false;
+  /// Tangential walls at the bottom and top (off: zero normal gradient of the x-velocities there, the
+  /// inlet/outlet bed). On: the x-velocities of both phases meet walls moving in x at u_wall_bottom /
+  /// u_wall_top: the gas no-slip (gas_no_slip) or free slip, the solids no-slip (solids_no_slip),
+  /// Johnson-Jackson partial slip (solids_johnson_jackson; slip relative to the moving wall, and with
+  /// theta transport its energy flux into the wall cells) or free slip. The normal velocities stay as
+  /// they are: bottom closed for the solids (gas inlet u_inlet, 0 for a closed box), top the gas
+  /// outlet (p = 0) and a wall for the solids.
+  bool moving_walls = false;
+  double u_wall_bottom = 0.0;       ///< x-velocity of the bottom wall (moving_walls) [m s^-1]
+  double u_wall_top = 0.0;          ///< x-velocity of the top wall (moving_walls) [m s^-1]
+  /// Interphase drag (false: beta = 0, the phases uncoupled; verification scenes such as granular
+  /// Couette flow, whose reference is gas-free).
+  bool drag = true;
   bool viscous = true;              ///< gas and solids viscous stresses
   bool convection = true;           ///< momentum convection of both phases
   /// Solids convection upwind in the continuity's solids fluxes (true; momentum enters a face only
@@ -157,6 +174,8 @@ struct Grid2DDiagnostics {
 struct Stencil5 {
   int nx = 0, ny = 0;
   std::vector<double> diag, east, north;
+  /// x-periodic: east[c] of the last cell of a row couples it with the row's first cell.
+  bool periodic_x = false;
   void resize(int nx_, int ny_);
   void apply(const std::vector<double>& x, std::vector<double>& y) const;
 };
@@ -215,6 +234,12 @@ class Grid2D {
   [[nodiscard]] double row_alpha(int j) const;
   /// Bed height: the highest y where the width-averaged alpha_s crosses `level` going up [m].
   [[nodiscard]] double bed_height(double level) const;
+  /// Row-averaged shear stress tau_xy of the solids (solids = true) or the gas at the horizontal
+  /// faces j = 0..ny (0 and ny: the bottom and top walls, with moving_walls), exactly as the last
+  /// momentum step discretises the x-momentum flux (the step's viscosities, the new velocities) [Pa].
+  /// Without moving_walls the wall entries are 0. At a steady x-uniform state (drag off) every entry
+  /// of the solids profile is the same: the x-momentum balance.
+  [[nodiscard]] std::vector<double> shear_stress_profile(bool solids) const;
   /// The last step's pressure and solids-fraction correction operators (benchmarks, tests).
   [[nodiscard]] const Stencil5& pressure_operator() const { return pa_; }
   [[nodiscard]] const Stencil5& correction_operator() const { return ca_; }
@@ -230,6 +255,10 @@ class Grid2D {
   };
   Bdf bdf_coefficients(double dt) const;
   double jj_wall_coefficient(std::size_t cb, std::size_t ct) const;
+  /// Cell column index wrapped into [0, nx) (periodic_x).
+  [[nodiscard]] int wrap_i(int i) const { return (i % s_.nx + s_.nx) % s_.nx; }
+  /// Wall factor of the x-velocity at the bottom/top walls (moving_walls): 2 no-slip, 0 free slip or JJ.
+  [[nodiscard]] double y_wall_factor(bool solids) const;
   void theta_transport(double dt);
 
   Grid2DSetup s_;

@@ -26,6 +26,14 @@
 //
 // All levels are stored with a one-cell halo of zeros, so every loop is branch-free; the CG vectors
 // of the finest level use the same padded layout.
+// x-periodic operators (Stencil5::periodic_x): the wrap coupling of a row is stored as the west
+// coupling of its first cell and the east coupling of its last, and the x-halo of a periodic level
+// holds copies of the opposite column (refreshed before every sweep and operator application).
+// Aggregation pairs cells as before; the wrap edge couples the last and the first aggregate (folded
+// into the diagonal when one aggregate is left). With an odd number of columns the two wrap
+// neighbours of a row share a colour and are updated Jacobi-wise within that half-sweep (the cycle
+// stays symmetric). The coarsest direct solve orders cells row by row (bandwidth nx, which holds
+// the wrap coupling).
 #pragma once
 #include <cstddef>
 #include <vector>
@@ -71,6 +79,7 @@ class MultigridPcg5 {
  private:
   struct Level {
     int nx = 0, ny = 0, sx = 0;  // sx: padded row stride nx + 2
+    bool px = false;             // x-periodic: halo columns mirror the opposite side
     std::vector<double> diag, inv, cw, ce, cs, cn;  // padded; couplings enter with a minus sign
     std::vector<double> x, b, r;
     std::vector<int> mapx, mapy;  // fine i (j) -> aggregate index on the next level
@@ -85,6 +94,8 @@ class MultigridPcg5 {
   void sweep(Level& l, int colour) const;
   void residual(Level& l) const;
   void apply_padded(const Level& l, const std::vector<double>& x, std::vector<double>& y) const;
+  /// Periodic level: copy the columns nx-1 and 0 into the west and east halo of v.
+  void wrap_halo(const Level& l, std::vector<double>& v) const;
   void cycle(std::size_t l, bool from_zero);
 
   MultigridOptions opt_{};
