@@ -10,6 +10,7 @@
 
 #include "ktgf/harness/velocity_distribution.hpp"
 #include "ktgf/registry/registry.hpp"
+#include "hcs_common.hpp"
 #include "scene.hpp"
 
 namespace ktgf::harness::run {
@@ -74,24 +75,13 @@ bool run_hcs(Context& ctx, json& results, json& checks) {
   cfg_el["e"] = 1.0;
   with_engine_d<3>(c, [&](auto& e) {
     const double r = d / 2;
-    const double vol = double(n) * Particles<3>::measure(r) / alpha;
-    const double l = std::cbrt(vol);
-    for (int k = 0; k < 3; ++k) {
-      e.dom.lo[k] = 0;
-      e.dom.hi[k] = l;
-      e.dom.periodic[k] = true;
-    }
     // Simple cubic lattice (enough sites), random velocities; then an elastic equilibration.
-    const auto side = std::size_t(std::ceil(std::cbrt(double(n)) - 1e-9));
-    const double a = l / double(side);
-    if (a <= d) throw Error("alpha_s: too dense for the lattice start");
     std::mt19937_64 rng(cfg.at("seed").get<std::uint64_t>());
     std::normal_distribution<double> gauss(0.0, std::sqrt(theta0));
-    for (std::size_t q = 0; q < n; ++q) {
-      Vec<3> x{(double(q % side) + 0.5) * a, (double((q / side) % side) + 0.5) * a, (double(q / (side * side)) + 0.5) * a};
+    const double l = hcs_lattice_start<3>(n, alpha, d, e.dom, [&](const Vec<3>& x) {
       Vec<3> v{gauss(rng), gauss(rng), gauss(rng)};
       e.p.add(x, v, r, rho);
-    }
+    });
     auto reset_velocities = [&] {
       const Vec<3> mom = e.momentum();
       double mt = 0;

@@ -1,5 +1,6 @@
 // Scene dem_hcs_hard: homogeneous cooling of hard spheres by event-driven dynamics
-// (solver/dem/hard_sphere.hpp, Walton operator of the catalogue), 3D periodic box.
+// (solver/dem/hard_sphere.hpp, Walton operator of the catalogue), 3D periodic box, or hard discs
+// in a 2D periodic box (dimension = 2, smooth only).
 //
 // References:
 //  - smooth (mu = 0 or beta_0 = -1): Haff's law theta(t) = theta_0 / (1 + t/tau)^2 with the
@@ -21,6 +22,15 @@
 //    sqrt(theta/pi) / d per particle (Chapman & Cowling 1970, The Mathematical Theory of Non-uniform
 //    Gases, 3rd ed., sec. 16.3 and 16.5 with Enskog's factor chi = g0), integrated over the run at
 //    the measured theta_t.
+//  - discs (2D): omega = n sigma g0 <|g|> int cos(phi) dphi = 2 n sigma g0 sqrt(pi theta)
+//    = 8 alpha_s g0 sqrt(theta/pi) / d (alpha_s the area fraction, n = 4 alpha_s/(pi d^2), <|g|> =
+//    sqrt(pi theta) for the 2D Maxwellian relative velocity), with the catalogue's disc g0
+//    (radial_distribution/henderson_2d); Haff for discs from the same molecular-chaos loss per
+//    collision, (1 - e^2) m theta (collision-weighted <g_n^2> = 4 theta in any dimension):
+//    d theta/dt = -(1 - e^2) omega theta / D, so tau = 2 D / ((1 - e^2) omega_0) (D = 3: the same
+//    tau as the catalogue's dissipation/lun; D = 2: tau = d sqrt(pi) / (2 (1 - e^2) alpha_s g0 sqrt(theta_0)),
+//    the law of Haff 1983 for discs as in Luding, Huthmann, McNamara & Zippelius 1998, eq. 12 with beta = -1).
+//    No catalogue dissipation closure exists for discs, so the scene derives it here.
 //  - soft -> hard: the soft-sphere engine (hooke, same e, no friction) restarted from the same
 //    equilibrated state for each stiffness in `soft_k_n`; its cooling time must approach the
 //    hard-sphere one as the contact time t_c -> 0 (contact duration per free time omega t_c).
@@ -33,15 +43,17 @@
 #include "ktgf/registry/registry.hpp"
 #include "ktgf/solver/dem/hard_sphere.hpp"
 #include "ktgf/harness/velocity_distribution.hpp"
+#include "hcs_common.hpp"
 #include "scene.hpp"
 
 namespace ktgf::harness::run {
 
 namespace {
 
-/// Enskog collision frequency per particle [s^-1] (see the header comment).
+/// Enskog collision frequency per particle [s^-1] (see the header comment): spheres or discs.
+template <int D>
 double enskog_frequency(double alpha, double g0, double theta, double d) {
-  return 24 * alpha * g0 * std::sqrt(theta / ktgf::pi) / d;
+  return (D == 3 ? 24 : 8) * alpha * g0 * std::sqrt(theta / ktgf::pi) / d;
 }
 
 /// Cooling time from theta_0 / theta = (1 + t/tau)^2 at the end of the run.
@@ -54,7 +66,8 @@ struct SoftResult {
   double seconds;
 };
 
-SoftResult soft_run(Context& ctx, const solver::dem::HardSphere<3>& hs, double k_n, double e_n, double nst,
+template <int D>
+SoftResult soft_run(Context& ctx, const solver::dem::HardSphere<D>& hs, double k_n, double e_n, double nst,
                     double t_run, double theta0, double omega0, double frac0, double frac1, bool& complete) {
   json c = contact_defaults();
   c["k_n"] = k_n;
@@ -62,7 +75,7 @@ SoftResult soft_run(Context& ctx, const solver::dem::HardSphere<3>& hs, double k
   c["steps_per_contact"] = nst;
   SoftResult out{k_n, 0, 0, 0, 0, 0, 0};
   const auto t0 = std::chrono::steady_clock::now();
-  with_engine_d<3>(c, [&](auto& e) {
+  with_engine_d<D>(c, [&](auto& e) {
     e.dom.lo = hs.dom.lo;
     e.dom.hi = hs.dom.hi;
     e.dom.periodic = hs.dom.periodic;
@@ -87,10 +100,11 @@ SoftResult soft_run(Context& ctx, const solver::dem::HardSphere<3>& hs, double k
   return out;
 }
 
-bool run_hcs_hard(Context& ctx, json& results, json& checks) {
+template <int D>
+bool run_hcs_hard_d(Context& ctx, json& results, json& checks) {
   using solver::dem::HardSphere;
+  constexpr int S = solver::spin_dim<D>;
   const json& cfg = ctx.cfg;
-  if (cfg.at("dimension").get<int>() != 3) throw Error("dimension: dem_hcs_hard is 3D (Haff's law with a 3D g0)");
   const auto n = cfg.at("n_particles").get<std::size_t>();
   const double alpha = cfg.at("alpha_s").get<double>(), d = cfg.at("diameter").get<double>();
   const double rho = cfg.at("density").get<double>(), theta0 = cfg.at("theta0").get<double>();
@@ -100,60 +114,60 @@ bool run_hcs_hard(Context& ctx, json& results, json& checks) {
   if (!(beta0 >= -1 && beta0 <= 1)) throw Error(fmt::format("beta_0 = {}: must be in [-1, 1]", beta0));
   if (!(alpha > 0 && alpha < 0.5)) throw Error(fmt::format("alpha_s = {}: must be in (0, 0.5) (a fluid)", alpha));
   if (n < 27) throw Error("n_particles: at least 27");
+  if (D == 2 && !(mu == 0.0 || beta0 == -1.0))
+    throw Error(fmt::format("mu = {}, beta_0 = {}: the 2D (disc) scene is smooth only (mu = 0 or beta_0 = -1); the "
+                            "two-temperature theory here is the 3D sphere one", mu, beta0));
   for (const char* key : {"diameter", "density", "theta0", "t_end_over_tau", "equilibration_collisions"})
     if (!(cfg.at(key).get<double>() > 0)) throw Error(fmt::format("{}: must be positive", key));
   const double tc_frac = cfg.at("tc_fraction_of_free_time").get<double>();
   if (!(tc_frac >= 0 && tc_frac < 0.1)) throw Error(fmt::format("tc_fraction_of_free_time = {}: must be in [0, 0.1)", tc_frac));
   const std::string g0_id = cfg.at("radial_distribution").get<std::string>();
-  const double g0 = registry::evaluate_one(g0_id, {{"alpha_s", alpha}, {"alpha_max", 0.64}});
-  const double gamma0 = registry::evaluate_one(
-      cfg.at("dissipation").get<std::string>(),
-      {{"alpha_s", alpha}, {"rho_s", rho}, {"d_p", d}, {"theta", theta0}, {"e", e_n}, {"g0", g0}});
+  if (D == 2 && g0_id.find("_2d") == std::string::npos)
+    throw Error(fmt::format("radial_distribution = {}: discs need a 2D g0 (e.g. radial_distribution/henderson_2d)", g0_id));
+  if (D == 3 && g0_id.find("_2d") != std::string::npos)
+    throw Error(fmt::format("radial_distribution = {}: a disc g0 in a 3D scene", g0_id));
+  const double g0 = registry::evaluate_one(g0_id, {{"alpha_s", alpha}, {"alpha_max", D == 3 ? 0.64 : 0.82}});
   const bool smooth = mu == 0.0 || beta0 == -1.0;
   const bool sticking = !smooth && mu >= cfg.at("mu_sticking").get<double>();
-  const double omega0 = enskog_frequency(alpha, g0, theta0, d);
-  const double tau_haff = 3 * rho * alpha * theta0 / gamma0;
+  const double omega0 = enskog_frequency<D>(alpha, g0, theta0, d);
+  // Haff: 3D from the catalogue's dissipation; discs from the Enskog loss rate (header comment)
+  const double tau_haff = D == 3 ? 3 * rho * alpha * theta0 /
+                                       registry::evaluate_one(cfg.at("dissipation").get<std::string>(),
+                                                              {{"alpha_s", alpha}, {"rho_s", rho}, {"d_p", d},
+                                                               {"theta", theta0}, {"e", e_n}, {"g0", g0}})
+                                 : 2.0 * D / ((1 - e_n * e_n) * omega0);
 
   // Two-temperature theory (constant beta = beta_0), RK4 on a fine grid; smooth: B = C = 0, A = (1-e^2)/4.
   const double kappa = collision::inertia_factor<3>();
   const double eta = sticking ? kappa * (1 + beta0) / (2 * (1 + kappa)) : 0.0;
   const double A = (1 - e_n * e_n) / 4 + eta * (1 - eta), B = eta * eta / kappa, C = eta / kappa * (1 - eta / kappa);
   auto rhs = [&](const std::array<double, 2>& y) {
-    const double w = 4.0 / 3.0 * enskog_frequency(alpha, g0, std::max(y[0], 0.0), d);
+    const double w = 4.0 / 3.0 * enskog_frequency<D>(alpha, g0, std::max(y[0], 0.0), d);
     return std::array<double, 2>{-w * (A * y[0] - B * y[1]), w * (B * y[0] - C * y[1])};
   };
   // tau of the reference for the run length: Haff's (smooth) or the initial translational rate (rough)
   const double tau = smooth ? tau_haff : 2.0 / ((4.0 / 3.0) * omega0 * A);
   const double t_run = cfg.at("t_end_over_tau").get<double>() * tau;
 
-  HardSphere<3> hs;
+  HardSphere<D> hs;
   const double r = d / 2;
-  const double vol = double(n) * Particles<3>::measure(r) / alpha;
-  const double l = std::cbrt(vol);
-  for (int k = 0; k < 3; ++k) {
-    hs.dom.lo[k] = 0;
-    hs.dom.hi[k] = l;
-    hs.dom.periodic[k] = true;
-  }
-  const auto side = std::size_t(std::ceil(std::cbrt(double(n)) - 1e-9));
-  const double a = l / double(side);
-  if (a <= d) throw Error("alpha_s: too dense for the lattice start");
   std::mt19937_64 rng(cfg.at("seed").get<std::uint64_t>());
   std::normal_distribution<double> gauss(0.0, std::sqrt(theta0));
-  for (std::size_t q = 0; q < n; ++q) {
-    Vec<3> x{(double(q % side) + 0.5) * a, (double((q / side) % side) + 0.5) * a, (double(q / (side * side)) + 0.5) * a};
-    hs.p.add(x, {gauss(rng), gauss(rng), gauss(rng)}, r, rho);
-  }
+  const double l = hcs_lattice_start<D>(n, alpha, d, hs.dom, [&](const Vec<D>& x) {
+    Vec<D> v;
+    for (int k = 0; k < D; ++k) v[k] = gauss(rng);
+    hs.p.add(x, v, r, rho);
+  });
   auto reset_velocities = [&] {
     hs.synchronize();
-    const Vec<3> mom = hs.momentum();
+    const Vec<D> mom = hs.momentum();
     const double mt = double(n) * hs.p.m[0];
     for (std::size_t i = 0; i < n; ++i)
-      for (int k = 0; k < 3; ++k) hs.p.v[k][i] -= mom[k] / mt;
+      for (int k = 0; k < D; ++k) hs.p.v[k][i] -= mom[k] / mt;
     const double s = std::sqrt(theta0 / hs.granular_temperature());
     for (std::size_t i = 0; i < n; ++i) {
-      for (int k = 0; k < 3; ++k) hs.p.v[k][i] *= s;
-      for (int k = 0; k < 3; ++k) hs.p.w[k][i] = 0;
+      for (int k = 0; k < D; ++k) hs.p.v[k][i] *= s;
+      for (int k = 0; k < S; ++k) hs.p.w[k][i] = 0;
     }
   };
   reset_velocities();
@@ -169,12 +183,12 @@ bool run_hcs_hard(Context& ctx, json& results, json& checks) {
   hs.walton = {e_n, mu, beta0};
   hs.tc_duration = tc_frac / omega0;
   hs.init();
-  const HardSphere<3> start = hs;  // the state the soft runs restart from
+  const HardSphere<D> start = hs;  // the state the soft runs restart from
   const double e0 = hs.ke_trans() + hs.ke_rot();
 
   ctx.series.columns = {"t", "t_over_tau", "theta", "theta_reference", "theta_rot", "theta_rot_reference",
                         "collisions", "collisions_enskog", "books_drift", "a2"};
-  VelocityDistribution vdf(3);  // pooled after vdf_skip_collisions per particle (scaling state)
+  VelocityDistribution vdf(D);  // pooled after vdf_skip_collisions per particle (scaling state)
   const double vdf_skip = cfg.at("vdf_skip_collisions").get<double>();
   const int samples = 200;
   double expected = 0, last_t = 0, last_theta = theta0;
@@ -203,15 +217,15 @@ bool run_hcs_hard(Context& ctx, json& results, json& checks) {
     const double t = t_run * s / samples;
     if (!hs.advance_to(t, max_events)) throw Error("max_events: reached (inelastic collapse? raise tc_fraction_of_free_time)");
     const double th = hs.granular_temperature();
-    expected += 0.5 * double(n) * 0.5 * (enskog_frequency(alpha, g0, th, d) + enskog_frequency(alpha, g0, last_theta, d)) *
-                (t - last_t);
+    expected += 0.5 * double(n) * 0.5 *
+                (enskog_frequency<D>(alpha, g0, th, d) + enskog_frequency<D>(alpha, g0, last_theta, d)) * (t - last_t);
     last_t = t;
     last_theta = th;
     theory_to(t);
     const double drift = (hs.ke_trans() + hs.ke_rot() + hs.stats.dissipated - e0) / e0;
     max_drift = std::max(max_drift, std::abs(drift));
     vdf.add({std::span<const double>(hs.p.v[0]), std::span<const double>(hs.p.v[1]),
-             std::span<const double>(hs.p.v[2])},
+             D == 3 ? std::span<const double>(hs.p.v[D - 1]) : std::span<const double>()},
             2.0 * double(hs.stats.collisions) / double(n) >= vdf_skip);
     ctx.series.row({t, t / tau, th, smooth ? haff(t) : y[0], hs.rotational_temperature(), y[1],
                     double(hs.stats.collisions), expected, drift, vdf.a2_series().back()});
@@ -222,9 +236,10 @@ bool run_hcs_hard(Context& ctx, json& results, json& checks) {
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   const double th_end = hs.granular_temperature();
   const double tau_meas = fit_tau(theta0, th_end, t_run);
-  const Vec<3> mom = hs.momentum();
+  const Vec<D> mom = hs.momentum();
   const double pscale = double(n) * hs.p.m[0] * std::sqrt(theta0);
-  const double pmax = std::max({std::abs(mom[0]), std::abs(mom[1]), std::abs(mom[2])}) / pscale;
+  double pmax = 0;
+  for (int k = 0; k < D; ++k) pmax = std::max(pmax, std::abs(mom[k]) / pscale);
   hs.synchronize();
   const double overlap = n <= 4000 ? hs.max_overlap() : -1.0;
 
@@ -260,12 +275,24 @@ bool run_hcs_hard(Context& ctx, json& results, json& checks) {
   results["particle_steps_equivalent"] = ps_equiv;
   results["particle_steps_equivalent_per_s"] = ps_equiv / wall;
   results["velocity_distribution"] = vdf.to_json();
-  if (smooth) sonine_checks(results["velocity_distribution"], e_n, cfg.at("tol_a2_sigma").get<double>(), checks);
-  const std::string what = smooth ? "Haff (catalogue dissipation and g0)" : "two-temperature theory (constant beta_0)";
+  results["dimension"] = D;
+  results["omega0_enskog"] = omega0;
+  // the first-Sonine a2 references are the 3D ones: discs report a2 only
+  if (smooth && D == 3) sonine_checks(results["velocity_distribution"], e_n, cfg.at("tol_a2_sigma").get<double>(), checks);
+  const std::string what = !smooth ? "two-temperature theory (constant beta_0)"
+                           : D == 3 ? "Haff (catalogue dissipation and g0)"
+                                    : "Haff for discs (Enskog frequency, catalogue henderson_2d g0)";
   if (smooth || sticking) {
     checks.push_back(check(fmt::format("theta(t = {:g} tau) vs {}", t_run / tau, what), th_end,
                            smooth ? haff(t_run) : y[0], cfg.at("tol_theta").get<double>(),
-                           smooth ? "Enskog-level theory with CS g0 (accurate to ~1% at alpha_s = 0.1), Maxwellian closure "
+                           smooth && D == 2
+                               ? "Enskog-level theory with the Henderson disc g0 (Z within 0.1% of the disc virial "
+                                 "series at nu = 0.1), Maxwellian closure (the 2D HCS a2 = -0.027 at e = 0.9 changes the "
+                                 "rate by 3 a2/16 = -0.5%), finite-N noise, and the growth of shear modes (velocity "
+                                 "correlations) in a 2D box much longer than the mean free path: theta ends above Haff, "
+                                 "measured +0.0, +2.0, +2.1, +1.0% (seeds 1-4, N = 2000, t = tau), +1.0 .. +4.2% at "
+                                 "N = 4000 and +2.8 .. +5.5% at t = 2 tau (N = 2000); 3% at N = 2000, t = tau"
+                           : smooth ? "Enskog-level theory with CS g0 (accurate to ~1% at alpha_s = 0.1), Maxwellian closure "
                                     "(the a2 cumulant changes the cooling rate by 3 a2/16 < 0.5% for e >= 0.8), plus the "
                                     "finite-N noise of the dissipated energy (~1/sqrt(collisions)); 3% at alpha_s = 0.1"
                                   : "two-temperature Maxwellian theory neglects v-w correlations and non-Gaussian "
@@ -282,8 +309,10 @@ bool run_hcs_hard(Context& ctx, json& results, json& checks) {
                            "uncorrelated-v-w closure of the theory, a few %"));
   checks.push_back(check("collisions vs Enskog frequency at the measured theta", double(hs.stats.collisions), expected,
                          cfg.at("tol_collisions").get<double>(),
-                         "Enskog omega with the CS g0: the CS contact value is accurate to < 1% at alpha_s = 0.1, "
-                         "velocity correlations and finite N add ~1%"));
+                         D == 3 ? "Enskog omega with the CS g0: the CS contact value is accurate to < 1% at alpha_s = 0.1, "
+                                  "velocity correlations and finite N add ~1%"
+                                : "Enskog omega of discs 8 alpha g0 sqrt(theta/pi)/d with the Henderson g0 (< 0.1% at "
+                                  "nu = 0.1); velocity correlations and finite N add ~1%"));
   checks.push_back(check("momentum / (N m sqrt(theta_0))", pmax, 0.0, 1e-12,
                          "every collision conserves momentum exactly up to round-off"));
   checks.push_back(check("energy books: max |KE + dissipated - E_0| / E_0", max_drift, 0.0, 1e-10,
@@ -303,7 +332,7 @@ bool run_hcs_hard(Context& ctx, json& results, json& checks) {
       if (!(k > 0)) throw Error(fmt::format("soft_k_n[{}] = {}: stiffness must be positive", q, k));
       const double f0 = hard_frac + (1 - hard_frac) * double(q) / double(ks.size());
       const double f1 = hard_frac + (1 - hard_frac) * double(q + 1) / double(ks.size());
-      sr.push_back(soft_run(ctx, start, k, e_n, cfg.at("soft_steps_per_contact").get<double>(), t_run, theta0, omega0,
+      sr.push_back(soft_run<D>(ctx, start, k, e_n, cfg.at("soft_steps_per_contact").get<double>(), t_run, theta0, omega0,
                             f0, f1, complete));
       if (!complete) return false;
       const auto& s = sr.back();
@@ -331,6 +360,13 @@ bool run_hcs_hard(Context& ctx, json& results, json& checks) {
     }
   }
   return complete;
+}
+
+bool run_hcs_hard(Context& ctx, json& results, json& checks) {
+  const int dim = ctx.cfg.at("dimension").get<int>();
+  if (dim == 3) return run_hcs_hard_d<3>(ctx, results, checks);
+  if (dim == 2) return run_hcs_hard_d<2>(ctx, results, checks);
+  throw Error(fmt::format("dimension = {}: dem_hcs_hard is 2 (discs) or 3 (spheres)", dim));
 }
 
 }  // namespace
@@ -363,8 +399,8 @@ SceneKind hcs_hard_scene() {
             {"vdf_skip_collisions", 4.0},
             {"tol_a2_sigma", 3.0}};
   return {"dem_hcs_hard",
-          "hard-sphere (event-driven) homogeneous cooling: theta(t) vs Haff or the rough two-temperature theory, "
-          "collisions vs Enskog, soft -> hard as stiffness grows",
+          "hard-sphere / hard-disc (event-driven) homogeneous cooling: theta(t) vs Haff or the rough two-temperature "
+          "theory, collisions vs Enskog, soft -> hard as stiffness grows",
           d, run_hcs_hard};
 }
 

@@ -23,6 +23,7 @@ const std::vector<QuickScene>& scene_list() {
       {"dem_hcs.json", {"n_particles=512", "t_end_over_tau=1.0"}},
       {"dem_hcs_hard.json", {"n_particles=1000", "t_end_over_tau=1.0", "soft_k_n=[1e3, 1e4]"}},
       {"dem_hcs_hard_rough.json", {"n_particles=1000", "t_end_over_tau=1.0"}},
+      {"dem_hcs_hard_2d.json", {"soft_k_n=[1e6, 1e7]", "tol_soft=0.08"}},
       {"dem_hcs_frictional.json", {"n_particles=512", "t_end_over_tau=1.0"}},
       {"dem_shear.json", {"n_particles=512", "alpha_s_sweep=[0.3]", "strain_equilibration=2", "strain_measure=6"}},
       {"dem_segregation.json", {"n_particles=256", "width_over_d=6", "t_gas=0.5", "control_run=false"}},

@@ -47,33 +47,58 @@ void fill_gas(E& eng, int side, double alpha, double e_n, unsigned seed = 5) {
 
 // Books close with Hertz + Mindlin + EPSD: KE + rotational KE + elastic (normal, Mindlin spring,
 // rolling spring) + dissipation (normal, tangential, sliding, rolling damping and plastic rolling,
-// springs left at separation) - work of the stiffness changes stays at E_0. The velocity-Verlet
-// energy error at dt = t_c/60 is ~1e-4 of the dissipated energy per collision; 2e-3 of E_0 bounds it.
-// DISABLED: open defect, see the note above the test: the books drift by ~1.2% of E_0 here.
-TEST(Books, DISABLED_CloseWithMindlinAndEpsd) {
-  Engine<3, contact::Hertz, contact::Mindlin, contact::Epsd> eng;
+// springs left at separation) - work of the stiffness changes stays at E_0.
+// The books follow the integrator: every contact force (springs and dashpots) acts on two half
+// kicks with the half-step velocities, so its work is the trapezoidal rule, booked as such
+// (Engine::spring_book, Engine::Dash). What is left is velocity Verlet's own O(dt^2) energy error:
+// measured -1.6e-4, -3.8e-5, -9.6e-6 of E_0 at dt = t_c/60, /120, /240 (DriftScalesAsDtSquared);
+// before, with 1/2 dk |xi|^2 at the endpoint force and c v^2 dt dashpots, 1.2e-2, 5.9e-3, 2.9e-3 (O(dt)).
+// Tolerance 5e-4 E_0: three times the measured O(dt^2) error at t_c/60.
+template <class E>
+double frictional_gas_drift(E& eng, double dt_factor, int steps) {
   fill_gas(eng, 5, 0.3, 0.8);
+  eng.dt /= dt_factor;
   eng.tangential = {2e7, 0.0, 0.4};
   eng.rolling = {0.1, 0.3, 2.25};
   eng.init();
   const double tot0 = eng.books.total();
-  for (int s = 0; s < 6000; ++s) eng.step();
+  for (int s = 0; s < int(steps * dt_factor); ++s) eng.step();
   eng.update_kinetic();
+  return (eng.books.total() - tot0) / tot0;
+}
+
+TEST(Books, CloseWithMindlinAndEpsd) {
+  Engine<3, contact::Hertz, contact::Mindlin, contact::Epsd> eng;
+  const double drift = frictional_gas_drift(eng, 1.0, 6000);
   const auto& b = eng.books;
+  const double tot0 = b.total() / (1 + drift);
   EXPECT_GT(eng.pair_collisions, eng.p.size());
   EXPECT_GT(b.diss_sliding, 0.0);
   EXPECT_GT(b.diss_rolling, 0.0);
   EXPECT_GT(b.dissipated(), 0.2 * tot0);
   EXPECT_NE(b.work_stiffness, 0.0);
-  EXPECT_NEAR(b.total(), tot0, 2e-3 * tot0) << "diss " << b.dissipated() << " work_stiffness " << b.work_stiffness;
+  EXPECT_NEAR(drift, 0.0, 5e-4) << "diss " << b.dissipated() << " work_stiffness " << b.work_stiffness;
+}
+
+// The drift left is the integrator's: halving dt divides it by ~4 (measured 4.1 and 3.9 for
+// t_c/60 -> /120 -> /240); an O(dt) book error would give 2. Bound: ratio > 3.
+TEST(Books, DriftScalesAsDtSquared) {
+  Engine<3, contact::Hertz, contact::Mindlin, contact::Epsd> e1, e2;
+  const double d1 = frictional_gas_drift(e1, 1.0, 6000), d2 = frictional_gas_drift(e2, 2.0, 6000);
+  EXPECT_GT(std::abs(d1) / std::abs(d2), 3.0) << d1 << " " << d2;
+  EXPECT_LT(std::abs(d2), 1e-4);
 }
 
 // Elastic (e = 1), frictional but undamped springs: only sliding and plastic rolling dissipate. With
 // mu, mu_r = 0 the gas keeps its energy to the integration error, and the Mindlin stiffness work
 // sums to ~0 over whole contacts (the spring energy returns).
-// DISABLED: open defect: total energy rises by ~6.8% of E_0 in this dense spinning gas
-// (single wall impacts close to 2e-3, see ObliqueImpact); not yet explained.
-TEST(Books, DISABLED_ElasticMindlinGasConservesEnergy) {
+// Cause of the former 6.8 % rise (6.8e-2, 3.3e-2, 1.7e-2 at dt = t_c/60, /120, /240: O(dt)): the
+// stiffness work was booked as 1/2 (k_{n+1} - k_n) |xi_n|^2 against the endpoint force, while the
+// integrator applies -k_n xi_n and -k_{n+1} xi_{n+1} on a half kick each; the difference,
+// 1/2 dk xi . v_t dt per step, does not cancel over a contact (k_t ~ sqrt(delta) changes fastest
+// at its ends), and the spring force's last half kick after separation was not booked. Now
+// -3.7e-5 E_0 at t_c/60 (-5.9e-6 at /120); tolerance 2e-4 E_0 (five times that).
+TEST(Books, ElasticMindlinGasConservesEnergy) {
   Engine<3, contact::Hertz, contact::Mindlin> eng;
   fill_gas(eng, 4, 0.3, 1.0);
   eng.tangential = {2e7, 0.0, 1e6};  // never slides: pure Mindlin spring
@@ -83,7 +108,8 @@ TEST(Books, DISABLED_ElasticMindlinGasConservesEnergy) {
   eng.update_kinetic();
   EXPECT_GT(eng.pair_collisions, eng.p.size() / 2);
   EXPECT_EQ(eng.books.diss_sliding, 0.0);
-  EXPECT_NEAR(eng.books.total(), tot0, 1e-3 * tot0);
+  EXPECT_LT(eng.books.work_stiffness, -0.05 * tot0);  // the test exercises the stiffness work
+  EXPECT_NEAR(eng.books.total(), tot0, 2e-4 * tot0);
 }
 
 // Rolling resistance on a flat wall (Ai et al. 2011, sect. 4): a sphere rolling without slip with

@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <random>
+#include <numbers>
 
 #include "ktgf/collision/collision.hpp"
 #include "ktgf/harness/run.hpp"
@@ -375,4 +376,44 @@ TEST(HardSphereScene, BadKeysNameTheKey) {
   } catch (const harness::Error& e) {
     EXPECT_NE(std::string(e.what()).find("beta_0"), std::string::npos);
   }
+}
+
+// Hard discs (dimension 2): Haff's law for discs and the 2D Enskog collision count, 2000 discs at
+// area fraction 0.1, e = 0.9, one cooling time (the scene's checks, tolerances 3 %). The reference
+// is computed here by hand: Henderson g0 = (1 - 7 nu/16)/(1 - nu)^2 = 0.95625/0.81 = 1.180556;
+// omega_0 = 8 nu g0 sqrt(theta_0/pi)/d; tau = 2 D/((1 - e^2) omega_0) = d sqrt(pi)/(2 (1 - e^2) nu g0 sqrt(theta_0)).
+TEST(HardSphereScene, DiscCoolingFollowsHaffAndEnskog2D) {
+  const json s = run_hard_scene({{"scene", "dem_hcs_hard"},
+                                 {"dimension", 2},
+                                 {"n_particles", 2000},
+                                 {"t_end_over_tau", 1.0},
+                                 {"radial_distribution", "radial_distribution/henderson_2d"}});
+  const double g0 = 0.95625 / 0.81, d = 1e-3, e = 0.9, nu = 0.1;
+  EXPECT_NEAR(s["results"]["g0"].get<double>(), g0, 1e-12);
+  const double tau = d * std::sqrt(std::numbers::pi) / (2 * (1 - e * e) * nu * g0);
+  EXPECT_NEAR(s["results"]["tau_haff"].get<double>(), tau, 1e-12 * tau);
+  EXPECT_NEAR(s["results"]["omega0_enskog"].get<double>(), 8 * nu * g0 / std::sqrt(std::numbers::pi) / d, 1e-9);
+  EXPECT_GT(s["results"]["collisions"].get<double>(), 10000.0);
+}
+
+TEST(HardSphereScene, DiscBadInputNamesTheKey) {
+  auto error_of = [](const json& user) -> std::string {
+    try {
+      harness::run_scene(harness::resolve_scene(user));
+    } catch (const harness::Error& e) {
+      return e.what();
+    }
+    return "no error";
+  };
+  // a 3D g0 for discs
+  EXPECT_NE(error_of({{"scene", "dem_hcs_hard"}, {"dimension", 2}}).find("radial_distribution"), std::string::npos);
+  // rough discs: the two-temperature theory here is the 3D one
+  EXPECT_NE(error_of({{"scene", "dem_hcs_hard"},
+                      {"dimension", 2},
+                      {"radial_distribution", "radial_distribution/henderson_2d"},
+                      {"mu", 1.0},
+                      {"beta_0", 0.4}})
+                .find("beta_0"),
+            std::string::npos);
+  EXPECT_NE(error_of({{"scene", "dem_hcs_hard"}, {"dimension", 4}}).find("dimension"), std::string::npos);
 }

@@ -135,7 +135,9 @@ class Engine {
 
  private:
   static constexpr bool spins = has_tangential<Tangential> || has_rolling<Rolling>;
-  static constexpr int H = D + S;  ///< history components per contact: tangential, rolling spring
+  static constexpr int HS = D + S;          ///< spring history per contact: tangential xi, rolling theta
+  static constexpr int H = 2 * (D + S) + 1;  ///< and the dashpot forces of the last step (normal, tangential, rolling)
+  static_assert(H == NeighbourList<D>::history_size);
   std::vector<std::array<std::vector<double>, H>> wall_hist_;  // [wall][component][particle]
   std::vector<std::vector<std::uint8_t>> wall_touch_;
 
@@ -211,35 +213,95 @@ class Engine {
     double vn = 0;  ///< approach speed (> 0 approaching)
   };
 
+  /// The contact one step earlier (exact: x_n = x_{n+1} - dt v_{n+1/2}), for the spring books:
+  /// overlap, and the rates of the stored springs against the old normal with the current
+  /// (half-step) velocities: xi_n . v_c(n_n), theta_n . (w_i - w_j).
+  struct Prev {
+    double delta = 0;
+    double xo_vo = 0, tho_wo = 0;
+    /// dt/2 times the power the last step's dashpot forces (history HS..H-1) dissipate with the
+    /// current velocities: the opening half kick they still act on (the closing one is booked there)
+    double dash_n = 0, dash_t = 0, dash_r = 0;
+  };
+  /// The dashpot forces of this step, kept for the next step's books (history HS..H-1):
+  /// normal eta v_n (force on i -eta v_n n), tangential eta_t v_t, rolling torque (EPSD c_r w_r,
+  /// constant torque M w_r/|w_r|).
+  struct Dash {
+    double n = 0;
+    Vec<D> t{};
+    Spin<D> r{};
+  };
+  struct SpringBook {
+    double work = 0;  ///< energy put into the spring from outside the force work (stiffness change, rotation)
+    double loss = 0;  ///< energy lost at the slip / plastic limit (>= 0 up to round-off)
+  };
+  /// Books of a history spring (tangential xi or rolling theta) over one step, consistent with
+  /// velocity Verlet: the spring force -k x acts at step n (k0, x_n) and n+1 (k1, x_{n+1}) on a
+  /// half kick each with the same half-step rate v, so the particles put the work
+  /// W = dt/2 (k0 x_n . v_o + k1 x_{n+1} . v) into the spring (the trapezoidal rule the
+  /// integrator itself applies). Stored energy 1/2 k x^2 changes by dE = W + work - loss:
+  ///   stick: work = dE - W exactly: 1/2 (k1 - k0) x_r . (x_r + v dt) (stiffness change, the
+  ///          midpoint form) + dt/2 k0 (x_r . v - x_n . v_o) (rotation with the contact plane);
+  ///   slip:  work as for stick on the trial step, loss = W + work - dE.
+  /// (1/2 dk |x_n|^2 with the endpoint force, as booked before, leaves an O(dt) error per contact.)
+  template <int M>
+  SpringBook spring_book(double k0, double xo2, double xo_vo, double k1, const std::array<double, M>& xr,
+                         const std::array<double, M>& x1, const std::array<double, M>& v, bool slip) const noexcept {
+    const double h = 0.5 * dt;
+    double x1v = 0, x12 = 0, xrv = 0, xr2 = 0;
+    for (int k = 0; k < M; ++k) {
+      x1v += x1[k] * v[k];
+      x12 += x1[k] * x1[k];
+      xrv += xr[k] * v[k];
+      xr2 += xr[k] * xr[k];
+    }
+    const double w_in = h * (k0 * xo_vo + k1 * x1v);
+    const double de = 0.5 * k1 * x12 - 0.5 * k0 * xo2;
+    SpringBook b;
+    if (!slip) {
+      b.work = de - w_in;
+    } else {
+      b.work = 0.5 * (k1 - k0) * (xr2 + xrv * dt) + h * k0 * (xrv - xo_vo);
+      b.loss = w_in + b.work - de;
+    }
+    return b;
+  }
+
   /// Everything a contact adds, given the geometry; shared by pairs and walls.
   /// n: unit normal from i towards the partner; delta > 0; vc: contact-point velocity of i
   /// relative to the partner. The torque on i is r_i n x F_t, the partner's (for a pair) r_j n x F_t.
   template <class Tang>
   ContactOut contact_force(const Vec<D>& n, double delta, double r_eff, double m_eff, const Vec<D>& vc,
-                           const Dashpot& dp, const Tang& tang, Vec<D>& xi, Tally& tl) const noexcept {
+                           const Dashpot& dp, const Tang& tang, Vec<D>& xi, const Prev& pv, Dash& dash,
+                           Tally& tl) const noexcept {
     ContactOut o;
     const double vn = dot<D>(vc, n);  // > 0: approaching
     const double fel = normal.force(delta, r_eff);
     const double eta = dp.eta(m_eff, delta, r_eff);
     const double fn = fel + eta * vn;
     tl.elastic += normal.energy(delta, r_eff);
-    tl.diss_normal += eta * vn * vn * dt;
+    // the dashpot force eta v_n acts on this step's closing half kick and the next opening one
+    tl.diss_normal += 0.5 * dt * eta * vn * vn + pv.dash_n;
+    dash.n = eta * vn;
     for (int k = 0; k < D; ++k) o.f[k] = -fn * n[k];
     o.fn = fn > 0 ? fn : 0.0;
     o.vn = vn;
     if constexpr (has_tangential<Tang>) {
       Vec<D> vt;
       for (int k = 0; k < D; ++k) vt[k] = vc[k] - vn * n[k];
+      const double xo2 = dot<D>(xi, xi);
       rotate_into_plane(xi, n);
+      const Vec<D> xr = xi;
       const auto& law = tangential_law(tang, delta, r_eff);
-      if constexpr (tangential_stiffness_varies<Tang>) {
-        // the stiffness moved from k(delta_old) to k(delta) at fixed xi: work on the spring
-        const double k_old = tangential_law(tang, std::max(delta - vn * dt, 0.0), r_eff).k_t;
-        tl.work_stiffness += 0.5 * (law.k_t - k_old) * dot<D>(xi, xi);
-      }
+      double k_old = law.k_t;
+      if constexpr (tangential_stiffness_varies<Tang>) k_old = tangential_law(tang, std::max(pv.delta, 0.0), r_eff).k_t;
       const auto st = law.template update<double, std::size_t(D)>(xi, vt, dt, o.fn, o.ft);
-      if (!st.sliding) tl.diss_tangential += law.eta_t * dot<D>(vt, vt) * dt;
-      tl.diss_sliding += st.slide_loss;
+      // the dashpot part -eta_t v_t of F_t, on stick and slip steps alike (two half kicks as normal)
+      tl.diss_tangential += 0.5 * dt * law.eta_t * dot<D>(vt, vt) + pv.dash_t;
+      for (int k = 0; k < D; ++k) dash.t[k] = law.eta_t * vt[k];
+      const SpringBook sb = spring_book<D>(k_old, xo2, pv.xo_vo, law.k_t, xr, xi, vt, st.sliding);
+      tl.work_stiffness += sb.work;
+      tl.diss_sliding += sb.loss;
       tl.elastic += law.energy(dot<D>(xi, xi));
       for (int k = 0; k < D; ++k) o.f[k] += o.ft[k];
     }
@@ -276,55 +338,134 @@ class Engine {
   }
 
   /// Rolling torque on i (the partner receives the opposite). theta: the EPSD spring.
-  Spin<D> rolling_torque(std::size_t i, std::size_t j, const Vec<D>& nv, double delta, double vn, double fn,
-                         double r_eff, Spin<D>& theta, Tally& tl) const noexcept {
+  Spin<D> rolling_torque(std::size_t i, std::size_t j, const Vec<D>& nv, double delta, double fn, double r_eff,
+                         Spin<D>& theta, const Prev& pv, Dash& dash, Tally& tl) const noexcept {
     const Spin<D> wr = rolling_velocity(i, j, nv);
     double w2 = 0;
     for (int k = 0; k < S; ++k) w2 += wr[k] * wr[k];
     Spin<D> m{};
     if constexpr (rolling_has_spring<Rolling>) {
+      double to2 = 0;
+      for (int k = 0; k < S; ++k) to2 += theta[k] * theta[k];
       if constexpr (D == 3) rotate_into_plane(theta, nv);
+      const Spin<D> tr = theta;
       auto arm = [&](std::size_t q) { return 1.0 / (1.0 / p.inv_i[q] + p.m[q] * p.r[q] * p.r[q]); };
       const double i_r = contact::Epsd::inertia(arm(i), j == std::size_t(-1) ? 0.0 : arm(j));
       const double kr = rolling.stiffness(normal.stiffness(delta, r_eff), r_eff);
-      double t2 = 0;
-      for (int k = 0; k < S; ++k) t2 += theta[k] * theta[k];
-      if constexpr (normal_stiffness_varies<Normal>) {
-        const double kr_old = rolling.stiffness(normal.stiffness(std::max(delta - vn * dt, 0.0), r_eff), r_eff);
-        tl.work_stiffness += 0.5 * (kr - kr_old) * t2;
-      }
+      double kr_old = kr;
+      if constexpr (normal_stiffness_varies<Normal>)
+        kr_old = rolling.stiffness(normal.stiffness(std::max(pv.delta, 0.0), r_eff), r_eff);
       const double cr = rolling.damping(kr, i_r);
       const auto st = rolling.template update<double, std::size_t(S)>(theta, wr, dt, kr, cr, rolling.limit(fn, r_eff), m);
-      tl.diss_rolling += st.plastic ? st.plastic_loss : cr * w2 * dt;
-      t2 = 0;
+      // the spring part -k_r theta by the midpoint books; the dashpot (off when plastic) by its power
+      const SpringBook sb = spring_book<S>(kr_old, to2, pv.tho_wo, kr, tr, theta, wr, st.plastic);
+      tl.work_stiffness += sb.work;
+      tl.diss_rolling += sb.loss + (st.plastic ? 0.0 : 0.5 * dt * cr * w2) + pv.dash_r;
+      for (int k = 0; k < S; ++k) dash.r[k] = st.plastic ? 0.0 : cr * wr[k];
+      double t2 = 0;
       for (int k = 0; k < S; ++k) t2 += theta[k] * theta[k];
       tl.elastic += rolling.energy(kr, t2);
     } else {
-      (void)delta, (void)vn, (void)theta;
+      (void)delta, (void)theta;
+      tl.diss_rolling += pv.dash_r;
       if (!(w2 > 0)) return m;
       const double wm = std::sqrt(w2), mag = rolling.magnitude(fn, r_eff);
-      for (int k = 0; k < S; ++k) m[k] = -mag * wr[k] / wm;
-      tl.diss_rolling += mag * wm * dt;
+      for (int k = 0; k < S; ++k) {
+        m[k] = -mag * wr[k] / wm;
+        dash.r[k] = -m[k];
+      }
+      tl.diss_rolling += 0.5 * dt * mag * wm;
     }
     return m;
   }
 
-  /// A contact ended: the springs it still held leave the books as dissipation (their energy
-  /// at the last contact step, overlap delta_last ~ delta - v_n dt).
-  void end_springs(double* const* hist, std::size_t q, double delta_last, double r_eff, const auto& tang,
+  /// A contact ended: the springs it still held leave the books as dissipation: their energy at
+  /// the last contact step (overlap pv.delta) plus the work the particles did on them in the
+  /// half kick that force still acted on (dt/2 k x_n . v_o, see spring_book).
+  void end_springs(double* const* hist, std::size_t q, const Prev& pv, double r_eff, const auto& tang,
                    Tally& tl) const noexcept {
+    tl.diss_normal += pv.dash_n;
+    tl.diss_tangential += pv.dash_t;
+    tl.diss_rolling += pv.dash_r;
     if constexpr (has_tangential<Tangential>) {
       double x2 = 0;
       for (int k = 0; k < D; ++k) x2 += hist[k][q] * hist[k][q];
-      if (x2 > 0) tl.diss_tangential += tangential_law(tang, std::max(delta_last, 0.0), r_eff).energy(x2);
+      if (x2 > 0) {
+        const auto law = tangential_law(tang, std::max(pv.delta, 0.0), r_eff);
+        tl.diss_tangential += law.energy(x2) + 0.5 * dt * law.k_t * pv.xo_vo;
+      }
     }
     if constexpr (rolling_has_spring<Rolling>) {
       double t2 = 0;
-      for (int k = D; k < H; ++k) t2 += hist[k][q] * hist[k][q];
-      if (t2 > 0)
-        tl.diss_rolling += rolling.energy(rolling.stiffness(normal.stiffness(std::max(delta_last, 0.0), r_eff), r_eff), t2);
+      for (int k = D; k < HS; ++k) t2 += hist[k][q] * hist[k][q];
+      if (t2 > 0) {
+        const double kr = rolling.stiffness(normal.stiffness(std::max(pv.delta, 0.0), r_eff), r_eff);
+        tl.diss_rolling += rolling.energy(kr, t2) + 0.5 * dt * kr * pv.tho_wo;
+      }
     }
     for (int k = 0; k < H; ++k) hist[k][q] = 0.0;
+  }
+
+  /// The books' view of the previous step of a contact with history slot q: old normal nn,
+  /// overlap delta_old; vlin = v_i - v_partner, ws = r_i w_i + r_j w_j, wrel = w_i - w_j (current).
+  [[nodiscard]] Prev prev_of(const double* const* hist, std::size_t q, const Vec<D>& nn, double delta_old,
+                             const Vec<D>& vlin, const Spin<D>& ws, const Spin<D>& wrel) const noexcept {
+    Prev pv;
+    pv.delta = delta_old;
+    const double h = 0.5 * dt;
+    pv.dash_n = h * hist[HS][q] * dot<D>(nn, vlin);
+    Vec<D> vc = vlin;
+    if constexpr (has_tangential<Tangential>) {
+      const Vec<D> wc = spin_cross<D>(ws, nn);
+      for (int k = 0; k < D; ++k) vc[k] += wc[k];
+      for (int k = 0; k < D; ++k) {
+        pv.xo_vo += hist[k][q] * vc[k];
+        pv.dash_t += hist[HS + 1 + k][q] * vc[k];
+      }
+      pv.dash_t *= h;
+    } else {
+      (void)ws;
+    }
+    if constexpr (has_rolling<Rolling>) {
+      for (int k = 0; k < S; ++k) {
+        if constexpr (rolling_has_spring<Rolling>) pv.tho_wo += hist[D + k][q] * wrel[k];
+        pv.dash_r += hist[HS + 1 + D + k][q] * wrel[k];
+      }
+      pv.dash_r *= h;
+    } else {
+      (void)wrel;
+    }
+    return pv;
+  }
+  /// Pair q (i, j): d = x_j - x_i (image), vlin = v_i - v_j(image); the step before is exact,
+  /// x_n = x_{n+1} - dt v_{n+1/2}.
+  [[nodiscard]] Prev pair_prev(std::size_t q, std::size_t i, std::size_t j, const Vec<D>& d, const Vec<D>& vlin,
+                               double rs) const noexcept {
+    Vec<D> dn;
+    for (int k = 0; k < D; ++k) dn[k] = d[k] + vlin[k] * dt;
+    const double dist = std::sqrt(dot<D>(dn, dn));
+    Vec<D> nn;
+    for (int k = 0; k < D; ++k) nn[k] = dn[k] / dist;
+    Spin<D> ws{}, wrel{};
+    for (int k = 0; k < S; ++k) {
+      ws[k] = p.r[i] * p.w[k][i] + p.r[j] * p.w[k][j];
+      wrel[k] = p.w[k][i] - p.w[k][j];
+    }
+    std::array<const double*, H> h;
+    for (int k = 0; k < H; ++k) h[k] = nl.history[k].data();
+    return prev_of(h.data(), q, nn, rs - dist, vlin, ws, wrel);
+  }
+  /// Particle i on a (fixed) wall, normal nv into the wall, approach speed vn.
+  [[nodiscard]] Prev wall_prev(const double* const* hist, std::size_t i, const Vec<D>& nv, double delta,
+                               double vn) const noexcept {
+    Vec<D> vlin;
+    for (int k = 0; k < D; ++k) vlin[k] = p.v[k][i];
+    Spin<D> ws{}, wrel{};
+    for (int k = 0; k < S; ++k) {
+      ws[k] = p.r[i] * p.w[k][i];
+      wrel[k] = p.w[k][i];
+    }
+    return prev_of(hist, i, nv, delta - vn * dt, vlin, ws, wrel);
   }
 
   void pair_force(std::size_t q, const Sink& out, Tally& tl) noexcept {
@@ -336,14 +477,13 @@ class Engine {
     if (d2 >= rs * rs) {
       if (nl.touching[q]) {
         nl.touching[q] = 0;
-        if constexpr (has_tangential<Tangential> || rolling_has_spring<Rolling>) {
-          const double dist = std::sqrt(d2);
-          double vn = 0;
-          for (int k = 0; k < D; ++k) vn += (p.v[k][i] - p.v[k][j]) * d[k] / dist;
-          if (s_le != 0) vn -= s_le * dom.le_velocity() * d[0] / dist;
+        {
+          Vec<D> vlin;
+          for (int k = 0; k < D; ++k) vlin[k] = p.v[k][i] - p.v[k][j];
+          if (s_le != 0) vlin[0] -= s_le * dom.le_velocity();
           std::array<double*, H> h;
           for (int k = 0; k < H; ++k) h[k] = nl.history[k].data();
-          end_springs(h.data(), q, rs - dist - vn * dt, p.r[i] * p.r[j] / rs, tangential, tl);
+          end_springs(h.data(), q, pair_prev(q, i, j, d, vlin, rs), p.r[i] * p.r[j] / rs, tangential, tl);
         }
       }
       if constexpr (has_cohesion<Cohesion>) {
@@ -373,6 +513,7 @@ class Engine {
     Vec<D> vc;
     for (int k = 0; k < D; ++k) vc[k] = p.v[k][i] - p.v[k][j];
     if (s_le != 0) vc[0] -= s_le * dom.le_velocity();
+    const Prev pv = pair_prev(q, i, j, d, vc, rs);
     if constexpr (has_tangential<Tangential>) {
       Spin<D> ws;
       for (int k = 0; k < S; ++k) ws[k] = ri * p.w[k][i] + rj * p.w[k][j];
@@ -383,7 +524,8 @@ class Engine {
     if constexpr (has_tangential<Tangential>)
       for (int k = 0; k < D; ++k) xi[k] = nl.history[k][q];
     const double delta = rs - dist;
-    ContactOut c = contact_force(nv, delta, r_eff, m_eff, vc, dashpot, tangential, xi, tl);
+    Dash dash;
+    ContactOut c = contact_force(nv, delta, r_eff, m_eff, vc, dashpot, tangential, xi, pv, dash, tl);
     if constexpr (has_cohesion<Cohesion>) {
       const double fc = cohesion.force(-delta, r_eff);
       tl.cohesive += cohesion.energy(-delta, r_eff);
@@ -405,7 +547,7 @@ class Engine {
       Spin<D> th{};
       if constexpr (rolling_has_spring<Rolling>)
         for (int k = 0; k < S; ++k) th[k] = nl.history[D + k][q];
-      const Spin<D> m = rolling_torque(i, j, nv, delta, c.vn, c.fn, r_eff, th, tl);
+      const Spin<D> m = rolling_torque(i, j, nv, delta, c.fn, r_eff, th, pv, dash, tl);
       for (int k = 0; k < S; ++k) {
         out.t[k][i] += m[k];
         out.t[k][j] -= m[k];
@@ -413,6 +555,16 @@ class Engine {
       if constexpr (rolling_has_spring<Rolling>)
         for (int k = 0; k < S; ++k) nl.history[D + k][q] = th[k];
     }
+    store_dash(nl.history, q, dash);
+  }
+
+  template <class Hist>
+  static void store_dash(Hist& hist, std::size_t q, const Dash& dash) noexcept {
+    hist[HS][q] = dash.n;
+    if constexpr (has_tangential<Tangential>)
+      for (int k = 0; k < D; ++k) hist[HS + 1 + k][q] = dash.t[k];
+    if constexpr (has_rolling<Rolling>)
+      for (int k = 0; k < S; ++k) hist[HS + 1 + D + k][q] = dash.r[k];
   }
 
   /// Walls act on particles [lo, hi) (each particle's wall contacts belong to one thread).
@@ -432,10 +584,14 @@ class Engine {
         if (delta <= 0) {
           if (wall_touch_[w][i]) {
             wall_touch_[w][i] = 0;
-            if constexpr (has_tangential<Tangential> || rolling_has_spring<Rolling>) {
+            {
               double vn = 0;  // approach speed towards the wall
-              for (int k = 0; k < D; ++k) vn -= p.v[k][i] * wall.normal[k];
-              end_springs(hist.data(), i, delta - vn * dt, p.r[i], tang, tl);
+              Vec<D> nv;
+              for (int k = 0; k < D; ++k) {
+                vn -= p.v[k][i] * wall.normal[k];
+                nv[k] = -wall.normal[k];
+              }
+              end_springs(hist.data(), i, wall_prev(hist.data(), i, nv, delta, vn), p.r[i], tang, tl);
             }
           }
           if constexpr (has_cohesion<Cohesion>) {
@@ -459,6 +615,7 @@ class Engine {
           nv[k] = -wall.normal[k];
           vc[k] = p.v[k][i];
         }
+        const Prev pv = wall_prev(hist.data(), i, nv, delta, dot<D>(vc, nv));
         if constexpr (has_tangential<Tangential>) {
           Spin<D> ws;
           for (int k = 0; k < S; ++k) ws[k] = p.r[i] * p.w[k][i];
@@ -468,7 +625,8 @@ class Engine {
         Vec<D> xi{};
         if constexpr (has_tangential<Tangential>)
           for (int k = 0; k < D; ++k) xi[k] = hist[k][i];
-        ContactOut c = contact_force(nv, delta, p.r[i], p.m[i], vc, wall_dashpot[w], tang, xi, tl);
+        Dash dash;
+        ContactOut c = contact_force(nv, delta, p.r[i], p.m[i], vc, wall_dashpot[w], tang, xi, pv, dash, tl);
         if constexpr (has_cohesion<Cohesion>) {
           const double fc = cohesion.force(-delta, p.r[i]);
           tl.cohesive += cohesion.energy(-delta, p.r[i]);
@@ -487,11 +645,12 @@ class Engine {
           Spin<D> th{};
           if constexpr (rolling_has_spring<Rolling>)
             for (int k = 0; k < S; ++k) th[k] = hist[D + k][i];
-          const Spin<D> m = rolling_torque(i, std::size_t(-1), nv, delta, c.vn, c.fn, p.r[i], th, tl);
+          const Spin<D> m = rolling_torque(i, std::size_t(-1), nv, delta, c.fn, p.r[i], th, pv, dash, tl);
           for (int k = 0; k < S; ++k) p.t[k][i] += m[k];
           if constexpr (rolling_has_spring<Rolling>)
             for (int k = 0; k < S; ++k) hist[D + k][i] = th[k];
         }
+        store_dash(hist, i, dash);
       }
     }
   }

@@ -71,13 +71,15 @@ inline contact::LinearHistory tangential_law(const contact::Mindlin& t, double d
 struct Books {
   double ke_trans = 0, ke_rot = 0, elastic = 0, potential = 0;
   double cohesive = 0;  ///< potential energy of the cohesion (van der Waals) pairs, <= 0
-  /// diss_tangential: tangential dashpot on stick steps, and the spring energy a contact still
-  /// held when it ended; diss_rolling: rolling dashpot, plastic rolling, rolling spring at the end.
+  /// diss_tangential: tangential dashpot, and the spring energy a contact still held when it
+  /// ended; diss_rolling: rolling dashpot, plastic rolling, rolling spring at the end. Every term
+  /// is the trapezoidal work of its force over the two half kicks it acts on (Engine::spring_book).
   double diss_normal = 0, diss_tangential = 0, diss_sliding = 0, diss_rolling = 0;
   double work_external = 0;  ///< work done on the particles by non-conservative body forces (drag)
-  /// Energy put into tangential/rolling springs by a change of their stiffness at fixed
-  /// displacement (mindlin k_t(delta), epsd k_r(delta) on Hertz), 0.5 dk |xi|^2 per step [J]:
-  /// those springs are not potentials, so this is work from outside the books' other terms.
+  /// Energy put into tangential/rolling springs by a change of their stiffness (mindlin
+  /// k_t(delta), epsd k_r(delta) on Hertz), 1/2 (k_{n+1} - k_n) xi_n . xi_{n+1} per step, and by
+  /// their rotation with the contact plane [J]: those springs are not potentials, so this is work
+  /// from outside the books' other terms.
   double work_stiffness = 0;
   [[nodiscard]] double dissipated() const noexcept {
     return diss_normal + diss_tangential + diss_sliding + diss_rolling;

@@ -34,8 +34,11 @@ class NeighbourList {
                                                                                        double skin);
 
   std::vector<std::uint32_t> first, second;     ///< pair (first[k], second[k])
-  /// Per pair: the tangential spring (components 0..D-1) and the rolling spring (D..D+S-1).
-  std::array<std::vector<double>, D + spin_dim<D>> history;
+  /// Per pair: the tangential spring (components 0..D-1), the rolling spring (D..D+S-1), and
+  /// the dashpot forces of the last step for the energy books (normal D+S, tangential
+  /// D+S+1..2D+S, rolling 2D+S+1..2D+2S; see Engine::Dash).
+  static constexpr int history_size = 2 * (D + spin_dim<D>) + 1;
+  std::array<std::vector<double>, history_size> history;
   double reach = 0.0;  ///< extra reach beyond contact [m] (cohesion cut-off): pairs within r_i + r_j + reach + skin
   std::vector<std::uint8_t> touching;           ///< 1 while the pair is in contact (collision counting)
   std::size_t builds = 0;
