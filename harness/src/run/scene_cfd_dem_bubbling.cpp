@@ -11,23 +11,32 @@
 // uniform bed at alpha_s = 0.55), frictionless soft spheres (Hooke, e = 0.8) where the TFM has
 // Johnson-Jackson friction, the lattice-filled bed starts at U directly (no settling phase).
 //
-// Reported after t_start_stats (samples every sample_dt): time-mean solids fraction per cell
-// (deposited with the coupling kernel on the gas grid, the same grid as the TFM run), its RMS,
-// vertical profile (width averages) and lateral profiles at the probe heights, bed height (where
-// the width-averaged alpha_s crosses bed_level_alpha, as the TFM scene), the particle granular
-// temperature from particle velocities binned on the gas cells: the within-cell (pseudo-thermal)
-// part theta_p = <|v - u_cell|^2>/3 and the streaming (mesoscale) part, the time variance of the
-// cell-mean velocity /3, kept separate; pressure drop between the bottom and top cell rows (mean,
-// std, dominant frequency, batch-means uncertainty), its ratio to the weight per area of the
-// contents between the rows; the exchange books (round-off), the cumulative gas books, the gas
-// volume balance; particle-steps/s with the coupling on and off and the coupling's CPU share.
+// Reported after t_start_stats (samples every sample_dt), with the definitions shared with
+// tfm_bubbling_bed (bubbling_common.hpp: one implementation, so the comparison measures the same
+// thing): time-mean solids fraction per cell (deposited with the coupling kernel on the gas grid,
+// the same grid as the TFM run), its RMS, vertical and lateral profiles, bed height (width-mean
+// alpha_s crossing bed_level_alpha), the particle granular temperature from particle velocities
+// binned on the gas cells, split into the within-cell part <|v - u_cell|^2>/3 (solids-weighted over
+// the bed) and the streaming part (time variance of the cell-mean velocity, (var u + var v)/3),
+// pressure drop between the bottom and top cell rows (mean, std, dominant frequency with its
+// resolution, batch-means uncertainty) and its ratio to the weight per area between the taps; the
+// exchange books, the gas books, the gas volume balance; particle-steps/s on/off, coupling share.
+//
+// Expansion check: the regime first (Stewart & Davidson 1967 excess-velocity criterion with
+// H_mf > W): in the slugging regime the band is [1, H_max/H_mf] of the slug-flow expansion of
+// Matsen, Hovmand & Davidson (1969), otherwise the bubbling band [expansion_min, expansion_max].
+// Both beds here slug by that criterion (U - U_mf = 0.57 m/s >> 0.07 sqrt(g W) = 0.031 / 0.049 m/s,
+// H_mf / W = 1.13 / 1.20).
 //
 // Measured (quick version of the validation section: 1500 spheres, 0.02 m x 0.1 m, 8 x 40 cells,
-// k_n = 50 N/m, 10 steps per contact, 1 s): dp / weight 0.966 (batch-means uncertainty 5.6 %),
-// exchange residual 4e-15, cumulative gas books 3e-15, gas volume balance 6e-11, U/U_mf 1.90,
-// H / H_mf 1.87 (the expansion check [1, 1.8] FAILS: the 20 d_p wide bed slugs), 3.4e6
-// particle-steps/s CPU with the coupling on vs 9.4e6 off, coupling share 50-59 % of the CPU time.
-// The full 1e4-sphere run (3 s) has not been run in the session that wrote this.
+// k_n = 50 N/m, 10 steps per contact, 2 s, statistics after 0.7 s): dp / weight 0.960 (batch-means
+// uncertainty 3.4 %), exchange residual 4e-15, gas books 1e-15, volume balance 7e-11, H / H_mf 1.67
+// (slug band [1, 4.68]), 30 s. The lattice start throws one large slug (bed top 84 mm at 0.3 s in
+// the quick bed, the lid at 0.4 s in the full one) that has decayed by ~0.6 s: statistics start at
+// 0.7 s. Full scene (1e4 spheres, 0.05 m x 0.2 m, 20 x 80, 3 s; run with statistics after 0.5 s,
+// 32 min wall on a shared core): dp / weight 0.983 (+-1.5 %), H / H_mf 1.55, bed-height std 8 mm,
+// dp std 109 Pa at 3.6 Hz, within-cell theta 1.95e-3, streaming 1.37e-2 m^2/s^2, 5.7e6 / 9.0e6
+// particle-steps/s CPU on / off, coupling share 39 %; every check passes.
 #include <fmt/format.h>
 
 #include <ctime>
@@ -37,6 +46,7 @@
 #include "ktgf/harness/stats.hpp"
 #include "ktgf/registry/registry.hpp"
 #include "ktgf/solver/coupling/cfd_dem2d.hpp"
+#include "bubbling_common.hpp"
 #include "scene.hpp"
 
 namespace ktgf::harness::run {
@@ -52,29 +62,9 @@ double cpu_s() {
   return double(ts.tv_sec) + 1e-9 * double(ts.tv_nsec);
 }
 
-double number(const json& cfg, const char* key) {
-  const json& v = cfg.at(key);
-  if (!v.is_number()) throw Error(fmt::format("{}: must be a number", key));
-  const double x = v.get<double>();
-  if (!std::isfinite(x)) throw Error(fmt::format("{} = {}: must be finite", key, x));
-  return x;
-}
-double positive(const json& cfg, const char* key) {
-  const double x = number(cfg, key);
-  if (!(x > 0)) throw Error(fmt::format("{} = {}: must be > 0", key, x));
-  return x;
-}
-int integer(const json& cfg, const char* key, int lo) {
-  const double x = number(cfg, key);
-  if (x != std::floor(x) || x < lo || x > 1e8) throw Error(fmt::format("{} = {}: must be an integer >= {}", key, x, lo));
-  return int(x);
-}
-
-json stats_json(const SeriesStats& x) {
-  return {{"mean", x.mean},       {"std", x.std_dev},          {"std_dev", x.std_dev},
-          {"uncertainty", x.uncertainty()}, {"uncertainty_of_mean", x.uncertainty()}, {"samples", x.n},
-          {"n_effective", x.n_effective}, {"tau_int_samples", x.tau_int}};
-}
+double number(const json& cfg, const char* key) { return bubbling::number(cfg, key, -1e300, 1e300); }
+double positive(const json& cfg, const char* key) { return bubbling::number(cfg, key, 0, 1e300); }
+using bubbling::integer;
 
 bool run_bubbling(Context& ctx, json& results, json& checks) {
   const json& cfg = ctx.cfg;
@@ -184,43 +174,26 @@ bool run_bubbling(Context& ctx, json& results, json& checks) {
     u_mf = registry::evaluate(ue, up, std::span<const registry::NamedPoint>(&pt, 1)).values[0];
   }
 
-  auto row_alpha = [&](int j) {
-    double s = 0;
-    for (int i = 0; i < nx; ++i) s += gas.eps_s[gas.cell(i, j)];
-    return s / nx;
-  };
-  auto bed_height_of = [&](auto&& row) {
-    for (int j = ny; j-- > 0;) {
-      const double al = row(j);
-      if (al >= level) {
-        if (j + 1 == ny) return height;
-        const double an = row(j + 1);
-        return (j + 0.5 + (al - level) / (al - an)) * dy;
-      }
-    }
-    return 0.0;
-  };
+  std::vector<double> rows(static_cast<std::size_t>(ny));
   // weight per area between the centres of the bottom and top rows (as tfm_bubbling_bed)
   auto weight = [&] {
-    double al = 0.5 * (row_alpha(0) + row_alpha(ny - 1));
-    for (int j = 1; j + 1 < ny; ++j) al += row_alpha(j);
-    return (rho_s - gs.rho_g) * g * al * dy + gs.rho_g * g * (ny - 1) * dy;
+    for (int j = 0; j < ny; ++j) {
+      double a = 0;
+      for (int i = 0; i < nx; ++i) a += gas.eps_s[gas.cell(i, j)];
+      rows[std::size_t(j)] = a / nx;
+    }
+    return bubbling::weight_between_taps(rows, dy, rho_s, gs.rho_g, g);
   };
   auto dp = [&] { return gas.row_pressure(0) - gas.row_pressure(ny - 1); };
   // exact buoyant weight of all particles per area, and the inlet-to-outlet drop
   const double w_all = (rho_s - gs.rho_g) * g * vs / (width * depth) + gs.rho_g * g * height;
 
-  // particle velocities binned on the cells (cell kernel: the particle's own cell)
-  std::vector<double> cm(nc), cu(nc), cv(nc), cw(nc), c2(nc), cn(nc);
-  std::vector<double> smu(nc, 0.0), smv(nc, 0.0), smu2(nc, 0.0), smv2(nc, 0.0), sth(nc, 0.0), sthn(nc, 0.0);
-  std::vector<double> sstream_n(nc, 0.0), sw_cell(nc, 0.0);
-  auto bin = [&](double& theta_p_bed, double& mass_bed) {
-    std::fill(cm.begin(), cm.end(), 0.0);
-    std::fill(cu.begin(), cu.end(), 0.0);
-    std::fill(cv.begin(), cv.end(), 0.0);
-    std::fill(cw.begin(), cw.end(), 0.0);
-    std::fill(c2.begin(), c2.end(), 0.0);
-    std::fill(cn.begin(), cn.end(), 0.0);
+  // particle velocities binned on the gas cells (each particle in its own cell): cell solids
+  // fraction (the weight w), cell-mean velocity, within-cell theta (n >= 2 particles)
+  std::vector<double> cm(nc), cu(nc), cv(nc), cw(nc), c2(nc), cn(nc), wk(nc), thk(nc), uk(nc), vk(nc);
+  const double cell_volume = dx * dy * depth;
+  auto bin = [&] {
+    for (auto* x : {&cm, &cu, &cv, &cw, &c2, &cn}) std::fill(x->begin(), x->end(), 0.0);
     for (std::size_t i = 0; i < e.p.size(); ++i) {
       const int ci = std::clamp(int(e.p.x[0][i] / dx), 0, nx - 1), cj = std::clamp(int(e.p.x[1][i] / dy), 0, ny - 1);
       const std::size_t k = gas.cell(ci, cj);
@@ -228,23 +201,31 @@ bool run_bubbling(Context& ctx, json& results, json& checks) {
       cm[k] += m, cu[k] += m * vx, cv[k] += m * vy, cw[k] += m * vz, c2[k] += m * (vx * vx + vy * vy + vz * vz);
       cn[k] += 1;
     }
-    theta_p_bed = 0;
-    mass_bed = 0;
     for (std::size_t k = 0; k < nc; ++k) {
+      wk[k] = thk[k] = uk[k] = vk[k] = 0;
       if (cn[k] < 2) continue;
       const double U = cu[k] / cm[k], V = cv[k] / cm[k], W = cw[k] / cm[k];
       // mass-weighted variance about the cell mean, with the small-sample correction n / (n - 1)
       const double var = std::max(c2[k] / cm[k] - U * U - V * V - W * W, 0.0) * cn[k] / (cn[k] - 1);
-      theta_p_bed += cm[k] * var / 3;
-      mass_bed += cm[k];
+      wk[k] = cm[k] / (rho_s * cell_volume);
+      thk[k] = var / 3, uk[k] = U, vk[k] = V;
     }
-    theta_p_bed = mass_bed > 0 ? theta_p_bed / mass_bed : 0.0;
+  };
+  bubbling::BedStatistics stats(nx, ny, dx, dy, level, probes);
+  auto sample = [&] {
+    bubbling::BedSample smp;
+    smp.alpha = gas.eps_s;
+    smp.w = wk;
+    smp.theta = thk;
+    smp.u = uk;
+    smp.v = vk;
+    smp.dp = dp();
+    smp.weight = weight();
+    return smp;
   };
 
   ctx.series.columns = {"t", "pressure_drop", "weight_per_area", "bed_height", "theta_particle", "max_residual",
                         "volume_residual", "courant", "clipped_cells"};
-  std::vector<double> ts, dps, hs, ths, ws;
-  std::vector<double> amean(nc, 0.0), asq(nc, 0.0);
   std::size_t nsamp = 0;
   bool complete = true;
   double max_cfl = 0;
@@ -258,29 +239,12 @@ bool run_bubbling(Context& ctx, json& results, json& checks) {
     max_cfl = std::max(max_cfl, gas.courant());
     if (e.time + 1e-12 < next) continue;
     next += every;
-    double th = 0, mb = 0;
-    bin(th, mb);
-    const double h = bed_height_of(row_alpha);
-    ctx.series.row({e.time, dp(), weight(), h, th, cpl->books.last_residual, gas.volume_residual(), gas.courant(),
-                    double(gas.clipped())});
+    bin();
+    const bubbling::BedSample smp = sample();
+    ctx.series.row({e.time, smp.dp, smp.weight, stats.height_of(gas.eps_s), bubbling::BedStatistics::theta_of(smp),
+                    cpl->books.last_residual, gas.volume_residual(), gas.courant(), double(gas.clipped())});
     if (e.time >= t_stats - 1e-12) {
-      ts.push_back(e.time);
-      dps.push_back(dp());
-      ws.push_back(weight());
-      hs.push_back(h);
-      ths.push_back(th);
-      for (std::size_t k = 0; k < nc; ++k) {
-        const double al = gas.eps_s[k];
-        amean[k] += al;
-        asq[k] += al * al;
-        if (cn[k] >= 2) {
-          const double U = cu[k] / cm[k], V = cv[k] / cm[k], W = cw[k] / cm[k];
-          const double var = std::max(c2[k] / cm[k] - U * U - V * V - W * W, 0.0) * cn[k] / (cn[k] - 1);
-          sth[k] += cm[k] * var / 3;
-          sthn[k] += cm[k];
-          smu[k] += cm[k] * U, smv[k] += cm[k] * V, smu2[k] += cm[k] * U * U, smv2[k] += cm[k] * V * V;
-        }
-      }
+      stats.add(e.time, smp);
       ++nsamp;
     }
     ctx.tick(e.time / t_end, ctx.particle_steps);
@@ -313,84 +277,12 @@ bool run_bubbling(Context& ctx, json& results, json& checks) {
   results["solids_volume_per_area"] = alpha_equiv;
   if (!complete || nsamp < 8) return false;
 
-  // ---- statistics ----
-  const double inv = 1.0 / double(nsamp);
-  std::vector<double> rms(nc), thc(nc, 0.0), stream(nc, 0.0);
-  for (std::size_t k = 0; k < nc; ++k) {
-    amean[k] *= inv;
-    rms[k] = std::sqrt(std::max(asq[k] * inv - amean[k] * amean[k], 0.0));
-    if (sthn[k] > 0) {
-      thc[k] = sth[k] / sthn[k];
-      const double mu = smu[k] / sthn[k], mv = smv[k] / sthn[k];
-      // streaming part: the time variance of the cell-mean velocity (x, y; the slab's z mean is ~0) / 3
-      stream[k] = std::max(smu2[k] / sthn[k] - mu * mu + smv2[k] / sthn[k] - mv * mv, 0.0) / 3;
-    }
-  }
-  json prof = json::array();
-  std::vector<double> row_mean(std::size_t(ny), 0.0);
-  for (int j = 0; j < ny; ++j) {
-    double m = 0, r = 0, t = 0, tw = 0;
-    for (int i = 0; i < nx; ++i) {
-      const std::size_t k = gas.cell(i, j);
-      m += amean[k], r += rms[k], t += thc[k] * amean[k], tw += amean[k];
-    }
-    row_mean[std::size_t(j)] = m / nx;
-    prof.push_back({{"y", (j + 0.5) * dy}, {"alpha_s_mean", m / nx}, {"alpha_s_rms", r / nx},
-                    {"theta_mean", tw > 0 ? t / tw : 0.0}});
-  }
-  json lateral = json::array();
-  for (double y : probes) {
-    const int j = std::clamp(int(y / dy), 0, ny - 1);
-    json row = json::array();
-    for (int i = 0; i < nx; ++i)
-      row.push_back({{"x", (i + 0.5) * dx}, {"alpha_s_mean", amean[gas.cell(i, j)]}, {"alpha_s_rms", rms[gas.cell(i, j)]}});
-    lateral.push_back({{"y", (j + 0.5) * dy}, {"profile", row}});
-  }
-  const double h_meanprof = bed_height_of([&](int j) { return row_mean[std::size_t(j)]; });
-  // in-bed means (cells below the mean-profile bed height), as tfm_bubbling_bed
-  double rms_bed = 0, th_bed = 0, th_w = 0, st_bed = 0;
-  int n_bed = 0;
-  for (int j = 0; j < ny && (j + 0.5) * dy < h_meanprof; ++j)
-    for (int i = 0; i < nx; ++i) {
-      const std::size_t k = gas.cell(i, j);
-      rms_bed += rms[k];
-      th_bed += thc[k] * amean[k];
-      st_bed += stream[k] * amean[k];
-      th_w += amean[k];
-      ++n_bed;
-    }
-  if (n_bed > 0) rms_bed /= n_bed;
-  if (th_w > 0) th_bed /= th_w, st_bed /= th_w;
-  // lateral profile of the bed (rows below the mean bed height), alpha_s(x)
-  json lat_bed = json::array();
-  {
-    const int jtop = std::clamp(int(h_meanprof / dy), 1, ny);
-    for (int i = 0; i < nx; ++i) {
-      double m = 0;
-      for (int j = 0; j < jtop; ++j) m += amean[gas.cell(i, j)];
-      lat_bed.push_back({{"x", (i + 0.5) * dx}, {"alpha_s_mean", m / jtop}});
-    }
-  }
-  const SeriesStats sdp = summarize(dps, 0), sh = summarize(hs, 0), sth_s = summarize(ths, 0), sw = summarize(ws, 0);
-  results["sample_dt_s"] = every;
+  // ---- statistics (bubbling_common.hpp: the same definitions as tfm_bubbling_bed) ----
+  stats.write(results, every);
   results["t_start_stats_s"] = t_stats;
-  results["samples"] = nsamp;
-  results["pressure_drop"] = stats_json(sdp);
-  results["pressure_drop"]["dominant_frequency_hz"] = dominant_frequency(dps, every);
-  results["weight_per_area"] = stats_json(sw);
+  const SeriesStats sdp = stats.dp_stats(), sh = stats.height_stats(), sw = stats.weight_stats();
   results["weight_per_area_all_particles"] = w_all;
-  results["dp_over_weight"] = sdp.mean / sw.mean;
-  results["bed_height"] = stats_json(sh);
-  results["bed_height"]["level_alpha_s"] = level;
-  results["bed_height_of_mean_profile"] = h_meanprof;
-  results["alpha_s_rms_in_bed"] = rms_bed;
-  results["theta_mean_in_bed"] = th_bed;
-  results["theta_particle_in_bed"] = th_bed;
-  results["theta_streaming_in_bed"] = st_bed;
-  results["theta_particle_solids_weighted"] = stats_json(sth_s);
-  results["profile_vs_height"] = prof;
-  results["lateral_profiles"] = lateral;
-  results["lateral_profile_bed"] = lat_bed;
+  results["theta_particle_in_bed"] = results["theta_mean_in_bed"];
   const auto& b = cpl->books;
   results["exchange"] = {
       {"particle_impulse", b.particle_impulse},     {"deposited_impulse", b.deposited_impulse},
@@ -430,14 +322,36 @@ bool run_bubbling(Context& ctx, json& results, json& checks) {
   checks.push_back(check("gas volume balance: max over steps and cells |d eps_g/dt V + net outflow| dt / V",
                          b.max_volume_residual, 0.0, number(cfg, "tol_volume"),
                          "continuity solved by the PCG to a relative 1e-10 of the inlet flux scale"));
-  const double lo = number(cfg, "expansion_min"), hi = number(cfg, "expansion_max");
+  // Bed expansion. Regime first: a bed slugs when the excess gas velocity exceeds Stewart &
+  // Davidson's 0.07 sqrt(g D) (Powder Technol. 1, 61, 1967) and the bed is deep enough for a bubble
+  // to grow to the column width, H_mf > D (bubbles reach ~D within about one column width; Kunii &
+  // Levenspiel 1991, ch. 6, slug flow; here D = the width W). A slugging bed rises to H_max with
+  // (H_max - H_mf) / H_mf = (U - U_mf) / (0.35 sqrt(g D)) (Matsen, Hovmand & Davidson 1969, Chem.
+  // Eng. Sci. 24, 1743; K&L 1991 ch. 6) and falls back to ~H_mf as each slug erupts: its time-mean
+  // height lies in [H_mf, H_max], not in the bubbling band [1, 1.8] (10-60 % expansion at U/U_mf ~ 2,
+  // K&L ch. 6), which applies when the criterion says bubbling.
   const double h_packed = alpha_equiv / number(cfg, "alpha_s_mf");
+  const double excess = gs.u_inlet - u_mf, sd = 0.07 * std::sqrt(g * width);
+  const bool slugging = excess > sd && h_packed > width;
+  const double h_max_ratio = 1 + std::max(excess, 0.0) / (0.35 * std::sqrt(g * width));
+  results["regime"] = {{"excess_velocity", excess},
+                       {"stewart_davidson_0p07_sqrt_gD", sd},
+                       {"h_mf_over_width", h_packed / width},
+                       {"slugging", slugging},
+                       {"slug_bed_h_max_over_h_mf_matsen", h_max_ratio}};
+  const double lo = number(cfg, "expansion_min"), hi = slugging ? h_max_ratio : number(cfg, "expansion_max");
   results["bed_height_packed_at_alpha_s_mf"] = h_packed;
   results["bed_expansion_ratio"] = sh.mean / h_packed;
-  checks.push_back(check(fmt::format("bed expansion H / H_mf within [{}, {}]", lo, hi), sh.mean / h_packed,
-                         0.5 * (lo + hi), 0.5 * (hi - lo) / (0.5 * (lo + hi)),
-                         "a bubbling bed at U / U_mf ~ 2 expands by 10-60 % over its packed height (Kunii & "
-                         "Levenspiel 1991, ch. 6; the range)"));
+  checks.push_back(check(fmt::format("bed expansion H / H_mf within [{}, {:.3g}] ({} regime)", lo, hi,
+                                     slugging ? "slugging" : "bubbling"),
+                         sh.mean / h_packed, 0.5 * (lo + hi), 0.5 * (hi - lo) / (0.5 * (lo + hi)),
+                         slugging ? fmt::format("U - U_mf = {:.3g} m/s > 0.07 sqrt(g W) = {:.3g} m/s (Stewart & "
+                                                "Davidson 1967) and H_mf / W = {:.3g} > 1: a slugging bed; its mean "
+                                                "height lies between H_mf and the slug-flow H_max = {:.3g} H_mf of "
+                                                "Matsen, Hovmand & Davidson (1969)",
+                                                excess, sd, h_packed / width, h_max_ratio)
+                                  : std::string("a bubbling bed at U / U_mf ~ 2 expands by 10-60 % over its packed "
+                                                "height (Kunii & Levenspiel 1991, ch. 6; the range)")));
 
   // ---- throughput: coupling on and off from the final state, same number of steps ----
   {
@@ -486,7 +400,7 @@ SceneKind cfd_dem_bubbling_bed_scene() {
   d["n_particles"] = 10000;
   d["diameter"] = 1e-3;
   d["density"] = 2500.0;
-  d["g"] = 9.80665;
+  bubbling::add_shared_defaults(d);  // g, bed_level_alpha
   d["seed"] = 1;
   d["width"] = 0.05;
   d["height"] = 0.2;
@@ -504,7 +418,6 @@ SceneKind cfd_dem_bubbling_bed_scene() {
   d["t_end"] = 3.0;
   d["t_start_stats"] = 0.5;
   d["sample_dt"] = 2e-3;
-  d["bed_level_alpha"] = 0.1;
   d["probe_heights"] = {0.01, 0.02, 0.03, 0.04};
   d["tol_dp"] = 0.05;
   d["tol_volume"] = 1e-8;

@@ -9,6 +9,16 @@
 // dominant frequency, with batch-means uncertainty), solids mass drift, wall time, steps, cells,
 // cell-steps/s and physical time (the fields of the OpenFOAM comparison).
 //
+// The statistics (profiles, bed height, dp, theta within-cell and streaming parts) are computed by
+// the helper shared with cfd_dem_bubbling_bed (bubbling_common.hpp), so the TFM-vs-CFD-DEM
+// comparison reads the same definitions on both sides; theta_mean_in_bed is solids-weighted (the
+// unweighted cell mean, where bubble cells at theta_max count fully, is kept as
+// theta_unweighted_cell_mean_in_bed: 0.037 vs 0.0010 in the quick DEM-match bed). The initial bed
+// fills the cell cut by its surface by its share (inventory alpha_bed * bed_height exactly).
+// tfm_bubbling_bed_dem_match.json runs at cfl = 0.2: at 0.3 the quick DEM-match bed went
+// non-finite at t = 1.75 s (plain convection; 1.62 s with dt_max = 2e-4), and with
+// solids_convection = flux the full one at 0.85 s; at 0.2 both forms complete the quick and full beds.
+//
 // Checks:
 //  * mean pressure drop vs the weight per area of the material between the two probe rows
 //    (mixture weight: buoyant solids + the gas column). Over a time mean the accelerations average
@@ -29,6 +39,7 @@
 
 #include "ktgf/harness/stats.hpp"
 #include "ktgf/solver/tfm/grid2d.hpp"
+#include "bubbling_common.hpp"
 #include "scene.hpp"
 
 namespace ktgf::harness::run {
@@ -37,18 +48,8 @@ namespace tfm = ktgf::solver::tfm;
 
 namespace {
 
-double num(const json& cfg, const std::string& key, double lo, double hi, bool lo_open = true) {
-  const double v = cfg.at(key).get<double>();
-  if (!std::isfinite(v) || !(lo_open ? v > lo : v >= lo) || !(v <= hi))
-    throw Error(fmt::format("{}: must be in {}{}, {}], got {}", key, lo_open ? "(" : "[", lo, hi, v));
-  return v;
-}
-
-int count(const json& cfg, const std::string& key, int lo) {
-  const double v = cfg.at(key).get<double>();
-  if (v != std::floor(v) || v < lo || v > 1e5) throw Error(fmt::format("{}: must be an integer >= {}, got {}", key, lo, v));
-  return int(v);
-}
+using bubbling::integer;
+using bubbling::number;
 
 tfm::ClosureSet2D closures_2d(const json& c, const json& cfg) {
   tfm::ClosureSet2D s;
@@ -65,16 +66,16 @@ tfm::ClosureSet2D closures_2d(const json& c, const json& cfg) {
   // Johnson-Jackson parameters (the frictional block), one set for pressure and viscosity
   const json& f = cfg.at("friction");
   frictional::JohnsonJacksonPressure jj;
-  jj.fr = num(f, "fr", 0, 1e6, false);
-  jj.n = num(f, "n", 0, 20, false);
-  jj.p = num(f, "p", 0, 20, false);
-  jj.alpha_delta_min = num(f, "alpha_delta_min", 0, 0.5, false);
+  jj.fr = number(f, "fr", 0, 1e6, false);
+  jj.n = number(f, "n", 0, 20, false);
+  jj.p = number(f, "p", 0, 20, false);
+  jj.alpha_delta_min = number(f, "alpha_delta_min", 0, 0.5, false);
   if (std::holds_alternative<frictional::JohnsonJacksonPressure>(s.base.friction_pressure)) s.base.friction_pressure = jj;
   if (auto* v = std::get_if<frictional::JohnsonJacksonViscosity>(&s.friction_viscosity)) {
     v->pressure = jj;
-    v->mu_max = num(f, "mu_max", 0, 1e12);
+    v->mu_max = number(f, "mu_max", 0, 1e12);
   }
-  if (auto* v = std::get_if<frictional::SchaefferViscosity>(&s.friction_viscosity)) v->mu_max = num(f, "mu_max", 0, 1e12);
+  if (auto* v = std::get_if<frictional::SchaefferViscosity>(&s.friction_viscosity)) v->mu_max = number(f, "mu_max", 0, 1e12);
   return s;
 }
 
@@ -85,23 +86,23 @@ double now_s() {
 bool run_tfm_bubbling_bed(Context& ctx, json& results, json& checks) {
   const json& cfg = ctx.cfg;
   tfm::Grid2DSetup s;
-  s.nx = count(cfg, "nx", 2);
-  s.ny = count(cfg, "ny", 4);
-  s.width = num(cfg, "width", 0, 1e3);
-  s.height = num(cfg, "height", 0, 1e3);
-  s.rho_g = num(cfg, "rho_g", 0, 1e4);
-  s.mu_g = num(cfg, "mu_g", 0, 1);
-  s.rho_s = num(cfg, "rho_s", 0, 1e5);
-  s.d_p = num(cfg, "d_p", 0, 0.1);
-  s.e = num(cfg, "e", 0, 1);
-  s.alpha_max = num(cfg, "alpha_max", 0, 0.74);
-  s.alpha_min_friction = num(cfg, "alpha_min_friction", 0, 0.74);
-  s.phi_friction = num(cfg.at("friction"), "phi_deg", 0, 90) * ktgf::pi / 180.0;
-  s.u_inlet = num(cfg, "u_inlet", 0, 100, false);
-  s.g = num(cfg, "g", 0, 1e3, false);
-  s.cfl = num(cfg, "cfl", 0, 1);
-  s.dt_max = num(cfg, "dt_max", 0, 1);
-  s.theta_max = num(cfg, "theta_max", 0, 1e3);
+  s.nx = integer(cfg, "nx", 2);
+  s.ny = integer(cfg, "ny", 4);
+  s.width = number(cfg, "width", 0, 1e3);
+  s.height = number(cfg, "height", 0, 1e3);
+  s.rho_g = number(cfg, "rho_g", 0, 1e4);
+  s.mu_g = number(cfg, "mu_g", 0, 1);
+  s.rho_s = number(cfg, "rho_s", 0, 1e5);
+  s.d_p = number(cfg, "d_p", 0, 0.1);
+  s.e = number(cfg, "e", 0, 1);
+  s.alpha_max = number(cfg, "alpha_max", 0, 0.74);
+  s.alpha_min_friction = number(cfg, "alpha_min_friction", 0, 0.74);
+  s.phi_friction = number(cfg.at("friction"), "phi_deg", 0, 90) * ktgf::pi / 180.0;
+  s.u_inlet = number(cfg, "u_inlet", 0, 100, false);
+  s.g = number(cfg, "g", 0, 1e3, false);
+  s.cfl = number(cfg, "cfl", 0, 1);
+  s.dt_max = number(cfg, "dt_max", 0, 1);
+  s.theta_max = number(cfg, "theta_max", 0, 1e3);
   s.gas_no_slip = cfg.at("gas_no_slip").get<bool>();
   s.solids_no_slip = cfg.at("solids_no_slip").get<bool>();
   if (const auto ps = cfg.at("pressure_solver").get<std::string>(); ps == "mic0")
@@ -125,14 +126,14 @@ bool run_tfm_bubbling_bed(Context& ctx, json& results, json& checks) {
   if (const json& c = cfg.at("closures"); c.contains("fluctuation_exchange"))
     s.closures.exchange =
         tfm::select<tfm::ExchangeModel>("fluctuation_exchange", c.at("fluctuation_exchange").get<std::string>());
-  const double alpha0 = num(cfg, "alpha_bed", 0, s.alpha_max);
+  const double alpha0 = number(cfg, "alpha_bed", 0, s.alpha_max);
   if (alpha0 >= s.alpha_max) throw Error("alpha_bed: must be < alpha_max");
-  const double h0 = num(cfg, "bed_height", 0, s.height);
+  const double h0 = number(cfg, "bed_height", 0, s.height);
   if (h0 >= s.height) throw Error("bed_height: must be below the column height");
-  const double t_end = num(cfg, "t_end", 0, 1e4), t_stats = num(cfg, "t_start_stats", 0, t_end, false);
+  const double t_end = number(cfg, "t_end", 0, 1e4), t_stats = number(cfg, "t_start_stats", 0, t_end, false);
   if (t_stats >= t_end) throw Error("t_start_stats: must be < t_end");
-  const double every = num(cfg, "sample_dt", 0, t_end);
-  const double level = num(cfg, "bed_level_alpha", 0, s.alpha_max);
+  const double every = number(cfg, "sample_dt", 0, t_end);
+  const double level = number(cfg, "bed_level_alpha", 0, s.alpha_max);
   std::vector<double> probes;
   for (const auto& p : cfg.at("probe_heights")) {
     const double y = p.get<double>();
@@ -142,24 +143,27 @@ bool run_tfm_bubbling_bed(Context& ctx, json& results, json& checks) {
 
   tfm::Grid2D g(s);
   const int nx = s.nx, ny = s.ny;
-  std::vector<double> a0(std::size_t(nx) * std::size_t(ny), 0.0);
+  const auto nc = std::size_t(nx) * std::size_t(ny);
+  // the bed alpha_bed up to bed_height; the cell cut by the surface holds its share, so the
+  // inventory per area is alpha_bed * bed_height exactly (a whole-cell fill made the quick
+  // DEM-match bed 5 % heavier than its CFD-DEM twin: 10 rows of 2.5 mm for a 23.8 mm bed)
+  std::vector<double> a0(nc, 0.0);
   for (int j = 0; j < ny; ++j)
-    for (int i = 0; i < nx; ++i) a0[g.cell(i, j)] = (j + 0.5) * g.dy() < h0 ? alpha0 : 0.0;
+    for (int i = 0; i < nx; ++i) a0[g.cell(i, j)] = alpha0 * std::clamp(h0 / g.dy() - j, 0.0, 1.0);
   g.initialise(a0, cfg.at("theta0").get<double>());
   const double m0 = g.diagnostics().solids_mass;
 
-  // weight per area between the centres of the bottom and top rows (the pressure probes)
+  bubbling::BedStatistics stats(nx, ny, g.dx(), g.dy(), level, probes);
+  std::vector<double> rows(static_cast<std::size_t>(ny)), uc(nc), vc(nc);
   auto weight = [&] {
-    double a = 0.5 * (g.row_alpha(0) + g.row_alpha(ny - 1));
-    for (int j = 1; j + 1 < ny; ++j) a += g.row_alpha(j);
-    return (s.rho_s - s.rho_g) * s.g * a * g.dy() + s.rho_g * s.g * (ny - 1) * g.dy();
+    for (int j = 0; j < ny; ++j) rows[std::size_t(j)] = g.row_alpha(j);
+    return bubbling::weight_between_taps(rows, g.dy(), s.rho_s, s.rho_g, s.g);
   };
   auto dp = [&] { return g.row_pressure(0) - g.row_pressure(ny - 1); };
 
   ctx.series.columns = {"t", "pressure_drop", "weight_per_area", "bed_height", "mean_theta", "solids_mass_drift",
                         "min_alpha_s", "max_alpha_s", "pressure_iterations"};
-  std::vector<double> ts, dps, hs, ths, ws;
-  std::vector<double> amean(a0.size(), 0.0), asq(a0.size(), 0.0), thmean(a0.size(), 0.0);
+  std::vector<double> th_unweighted(nc, 0.0);
   std::size_t nsamp = 0;
   double amin = 1, amax = 0, max_div = 0, worst_drift = 0;
   const double t0 = now_s();
@@ -173,24 +177,30 @@ bool run_tfm_bubbling_bed(Context& ctx, json& results, json& checks) {
     amin = std::min(amin, d.min_alpha);
     amax = std::max(amax, d.max_alpha);
     max_div = std::max(max_div, d.max_divergence);
-    const double h = g.bed_height(level);
+    const double h = stats.height_of(g.alpha_s());
     ctx.series.row({g.time(), dp(), weight(), h, d.mean_theta, drift, d.min_alpha, d.max_alpha,
                     double(d.pressure_iterations)});
     if (!std::isfinite(dp()) || !std::isfinite(d.solids_mass) || !std::isfinite(d.max_alpha))
       throw Error(fmt::format("tfm_bubbling_bed: the solution became non-finite at t = {:.4g} s (reduce cfl or dt_max)",
                               g.time()));
     if (g.time() >= t_stats - 1e-12) {
-      ts.push_back(g.time());
-      dps.push_back(dp());
-      ws.push_back(weight());
-      hs.push_back(h);
-      ths.push_back(d.mean_theta);
-      for (std::size_t c = 0; c < a0.size(); ++c) {
-        const double a = g.alpha_s()[c];
-        amean[c] += a;
-        asq[c] += a * a;
-        thmean[c] += g.theta()[c];
-      }
+      // cell-centred solids velocity (mean of the cell's two faces per direction)
+      for (int j = 0; j < ny; ++j)
+        for (int i = 0; i < nx; ++i) {
+          const std::size_t c = g.cell(i, j), xw = std::size_t(i) + std::size_t(nx + 1) * std::size_t(j);
+          uc[c] = 0.5 * (g.u_s()[xw] + g.u_s()[xw + 1]);
+          vc[c] = 0.5 * (g.v_s()[c] + g.v_s()[c + std::size_t(nx)]);
+        }
+      bubbling::BedSample smp;
+      smp.alpha = g.alpha_s();
+      smp.w = g.alpha_s();
+      smp.theta = g.theta();
+      smp.u = uc;
+      smp.v = vc;
+      smp.dp = dp();
+      smp.weight = weight();
+      stats.add(g.time(), smp);
+      for (std::size_t c = 0; c < nc; ++c) th_unweighted[c] += g.theta()[c];
       ++nsamp;
     }
     ctx.tick(g.time() / t_end, std::uint64_t(nx) * std::uint64_t(ny) * g.steps());
@@ -214,82 +224,27 @@ bool run_tfm_bubbling_bed(Context& ctx, json& results, json& checks) {
   results["solver_cpu_s"] = cpu;
   results["cell_steps_per_cpu_s"] = cpu > 0 ? double(cell_steps) / cpu : 0.0;
   results["mean_dt_s"] = g.steps() ? g.time() / double(g.steps()) : 0.0;
+  results["solids_volume_per_area"] = alpha0 * h0;
   if (!complete || nsamp < 4) return false;
 
-  const double inv = 1.0 / double(nsamp);
-  std::vector<double> rms(a0.size());
-  for (std::size_t c = 0; c < a0.size(); ++c) {
-    amean[c] *= inv;
-    thmean[c] *= inv;
-    rms[c] = std::sqrt(std::max(asq[c] * inv - amean[c] * amean[c], 0.0));
-  }
-  // vertical profile (width averages) and lateral profiles at the probe heights
-  json prof = json::array();
-  std::vector<double> row_mean(std::size_t(ny), 0.0);
-  for (int j = 0; j < ny; ++j) {
-    double m = 0, r = 0, t = 0;
-    for (int i = 0; i < nx; ++i) {
-      m += amean[g.cell(i, j)];
-      r += rms[g.cell(i, j)];
-      t += thmean[g.cell(i, j)];
-    }
-    row_mean[std::size_t(j)] = m / nx;
-    prof.push_back({{"y", (j + 0.5) * g.dy()}, {"alpha_s_mean", m / nx}, {"alpha_s_rms", r / nx}, {"theta_mean", t / nx}});
-  }
-  json lateral = json::array();
-  for (double y : probes) {
-    const int j = std::clamp(int(y / g.dy()), 0, ny - 1);
-    json row = json::array();
-    for (int i = 0; i < nx; ++i)
-      row.push_back({{"x", (i + 0.5) * g.dx()}, {"alpha_s_mean", amean[g.cell(i, j)]}, {"alpha_s_rms", rms[g.cell(i, j)]}});
-    lateral.push_back({{"y", (j + 0.5) * g.dy()}, {"profile", row}});
-  }
-  // bed height of the time-mean profile: where the width-averaged mean crosses `level`
-  double h_meanprof = 0;
-  for (int j = ny; j-- > 0;)
-    if (row_mean[std::size_t(j)] >= level) {
-      const double an = j + 1 < ny ? row_mean[std::size_t(j) + 1] : 0.0, a = row_mean[std::size_t(j)];
-      h_meanprof = (j + 0.5 + (a - level) / (a - an)) * g.dy();
-      break;
-    }
-  // mean RMS of alpha_s inside the bed (cells below the mean-profile bed height)
-  double rms_bed = 0, th_bed = 0;
-  int n_bed = 0;
-  for (int j = 0; j < ny && (j + 0.5) * g.dy() < h_meanprof; ++j)
-    for (int i = 0; i < nx; ++i) {
-      rms_bed += rms[g.cell(i, j)];
-      th_bed += thmean[g.cell(i, j)];
-      ++n_bed;
-    }
-  if (n_bed > 0) {
-    rms_bed /= n_bed;
-    th_bed /= n_bed;
-  }
-  const SeriesStats sdp = summarize(dps, 0), sh = summarize(hs, 0), sth = summarize(ths, 0), sw = summarize(ws, 0);
-  const double f_dp = dominant_frequency(dps, every);
-  auto stats_json = [](const SeriesStats& x) {
-    return json{{"mean", x.mean}, {"std", x.std_dev}, {"uncertainty_of_mean", x.uncertainty()}, {"samples", x.n},
-                {"tau_int_samples", x.tau_int}};
-  };
-  results["sample_dt_s"] = every;
+  stats.write(results, every);
   results["t_start_stats_s"] = t_stats;
-  results["samples"] = nsamp;
-  results["pressure_drop"] = stats_json(sdp);
-  results["pressure_drop"]["dominant_frequency_hz"] = f_dp;
-  results["weight_per_area"] = stats_json(sw);
-  results["bed_height"] = stats_json(sh);
-  results["bed_height"]["level_alpha_s"] = level;
-  results["bed_height_of_mean_profile"] = h_meanprof;
+  const SeriesStats sdp = stats.dp_stats(), sh = stats.height_stats(), sw = stats.weight_stats();
+  const double h_meanprof = results["bed_height_of_mean_profile"].get<double>();
+  {
+    // the cell-mean theta without solids weighting (bubble cells at theta_max count fully): kept to
+    // show why the weighting matters
+    double t = 0;
+    int n = 0;
+    for (int j = 0; j < ny && (j + 0.5) * g.dy() < h_meanprof; ++j)
+      for (int i = 0; i < nx; ++i) t += th_unweighted[g.cell(i, j)] / double(nsamp), ++n;
+    results["theta_unweighted_cell_mean_in_bed"] = n ? t / n : 0.0;
+  }
   results["bed_expansion_ratio"] = sh.mean / h0;
-  results["alpha_s_rms_in_bed"] = rms_bed;
-  results["theta_mean_in_bed"] = th_bed;
-  results["theta_solids_weighted"] = stats_json(sth);
   results["solids_mass_drift_max"] = worst_drift;
   results["min_alpha_s"] = amin;
   results["max_alpha_s"] = amax;
   results["max_projection_residual"] = max_div;
-  results["profile_vs_height"] = prof;
-  results["lateral_profiles"] = lateral;
 
   checks.push_back(check("time-mean pressure drop (bottom to top row) vs weight per area", sdp.mean, sw.mean,
                          cfg.at("tol_dp").get<double>(),
@@ -341,7 +296,7 @@ SceneKind tfm_bubbling_bed_scene() {
   d["e"] = 0.8;
   d["alpha_max"] = 0.62;
   d["alpha_min_friction"] = 0.5;
-  d["g"] = 9.80665;
+  bubbling::add_shared_defaults(d);  // g, bed_level_alpha
   d["u_inlet"] = 0.25;
   d["alpha_bed"] = 0.55;
   d["bed_height"] = 0.5;
@@ -360,7 +315,6 @@ SceneKind tfm_bubbling_bed_scene() {
   d["t_end"] = 6.0;
   d["t_start_stats"] = 1.5;
   d["sample_dt"] = 1e-3;
-  d["bed_level_alpha"] = 0.1;
   d["probe_heights"] = {0.1, 0.2, 0.3, 0.4};
   d["tol_dp"] = 0.10;
   d["tol_mass"] = 1e-12;

@@ -1,7 +1,7 @@
 // Section `bubbling_tfm_vs_cfd_dem`: harness/comparisons/bubbling_tfm_vs_cfd_dem.json, the two-fluid
 // model against two-way coupled CFD-DEM on the same pseudo-2D bubbling bed (issue 6 scene 3,
 // issue 7). Quick version: a narrower, shallower bed of 1500 spheres (the TFM run gets the same
-// box, grid and solids inventory), 1 s; --full the comparison file as written (1e4 spheres, 3 s).
+// box, grid and solids inventory), 2 s; --full the comparison file as written (1e4 spheres, 3 s).
 // Records: every check of the CFD-DEM scene (dp vs weight, exchange books, gas volume balance,
 // expansion), then one record per (metric, TFM run): value, reference, error, noise, pass. A
 // metric outside its tolerance fails its record: the disagreement is reported, not hidden.
@@ -18,7 +18,10 @@ namespace fs = std::filesystem;
 namespace {
 
 /// The quick bed: width 0.02 m (8 cells), height 0.1 m (40 cells), 1500 spheres (H_mf ~ 0.023 m),
-/// softer contacts (k_n = 50 N/m, 10 steps per contact), 1 s with statistics after 0.3 s.
+/// softer contacts (k_n = 50 N/m, 10 steps per contact), 2 s with statistics after 0.7 s (both runs):
+/// the CFD-DEM bed starts from a loose lattice (46 mm tall) whose collapse throws one large slug
+/// (bed top 84 mm at 0.3 s) that decays over ~0.6 s; statistics from 0.3 s (the former window, 0.7 s
+/// long) counted it, and its 1.4 Hz periodogram bins made one bin 33 % of the bubbling frequency.
 void make_quick(json& cmp) {
   const double n = 1500, vp = 3.141592653589793 / 6 * 1e-9, W = 0.02, depth = 3e-3, a = 0.55;
   const double h0 = n * vp / (W * depth * a);
@@ -28,8 +31,8 @@ void make_quick(json& cmp) {
     s["ny"] = 40;
     s["width"] = W;
     s["height"] = 0.1;
-    s["t_end"] = 1.0;
-    s["t_start_stats"] = 0.3;
+    s["t_end"] = 2.0;
+    s["t_start_stats"] = 0.7;
     s["probe_heights"] = {0.005, 0.01, 0.015, 0.02};
     if (run["scene"] == "cfd_dem_bubbling_bed.json") {
       s["n_particles"] = n;

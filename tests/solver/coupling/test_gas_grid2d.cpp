@@ -187,6 +187,14 @@ TEST(Scenes, BubblingBedSmall) {
   // a bed this small slugs (period ~0.25 s, longer than the 0.15 s window): the gas carries the bed
   // only on average over many slugs, so this is a gross check (measured 0.76 at 600 spheres)
   EXPECT_NEAR(r["dp_over_weight"].get<double>(), 1.0, 0.5);
+  // regime of the expansion check, by hand: 0.07 sqrt(9.80665 * 0.015) = 0.02685 m/s; H_mf / W =
+  // 600 (pi/6) 1e-9 / (0.015 * 0.003) / 0.58 / 0.015 = 0.8024 < 1: too shallow to slug -> bubbling band
+  EXPECT_NEAR(r["regime"]["stewart_davidson_0p07_sqrt_gD"].get<double>(), 0.02685, 1e-5);
+  EXPECT_NEAR(r["regime"]["h_mf_over_width"].get<double>(), 0.8024, 1e-4);
+  EXPECT_FALSE(r["regime"]["slugging"].get<bool>());
+  // the within-cell and streaming parts of the particle theta, both reported
+  EXPECT_GT(r["theta_mean_in_bed"].get<double>(), 0.0);
+  EXPECT_GT(r["theta_streaming_in_bed"].get<double>(), 0.0);
   EXPECT_GT(r["throughput"]["coupling_on_particle_steps_per_s"].get<double>(), 0.0);
 }
 
