@@ -10,6 +10,21 @@
 // lid load - momentum rate = buoyant weight: where the weight goes when the gas does not carry it),
 // the momentum exchange residual and particle-steps/s with the coupling on and off.
 // Shared set-up: scene_cfd_dem_common.hpp.
+//
+// Kernel width (measured on the validation-quick beds, 5 d x 5 d cross-section): with cloud-in-cell
+// on cells of 2 d (support +-2 d) the fluidised bed on the 1D gas breathes (bed height +-7 %,
+// period ~0.09 s at 1.25 U_mf, ~0.15 s in the binary bed: voidage waves, the 1D form of slugging)
+// and lands on the floor, which then takes 4-8 % of the weight on average: dp -8.3 % (300
+// particles), -2.4 % (600), binary -5.6..-9.3 %. The exchange books and the momentum balance
+// (dp + floor - lid - rate = weight, 0.985-0.99) show the weight is not lost, only carried by the
+// floor. A support of +-3..4.5 d (hat over 2-3 cells of 1.5 d; std 1.2-1.8 d) filters the shortest
+// voidage waves: packed 1.25 U_mf dp -0.07 %, floor 1.2 %; binary dp -3.4..-4.1 % over 3 seeds,
+// floor 2.3-3.0 %. Wider (a hat over 2 cells of 2 d, or the 2D-bubbling set-up's width on short
+// beds) smears the top surface: the fixed-bed dp falls 4-16 % below the Ergun sum in a 10 d bed
+// and the observed U_mf moves +14..21 %; hence more particles (600) for the packed quick version.
+// A wider voidage-only kernel (voidage_kernel, exchange stencils unchanged) did not stop the
+// breathing (binary -7.1 %), nor did face_voidage_from_faces alone (it closes the balance to
+// 0.999 but moves the fixed-bed dp to -8 % of the face-voidage Ergun sum).
 #include <memory>
 
 #include "ktgf/registry/registry.hpp"
