@@ -21,6 +21,15 @@
 // Reference: granular_temperature/lun_simple_shear{,_pressure,_shear_stress} (the catalogue models
 // the tfm_homogeneous_shear scene checks), at the measured core state.
 // Series (CSV): the steady profile of every run (alpha_s, wall type, y, alpha, theta, u_s, p_s, tau).
+// Step: dt = dt_shear / shear_rate, the CFL limit off (x-uniform flow has no x-transport). Measured:
+// dt_shear = 0.05 runs, 0.1 diverges within 300 steps (JJ walls, alpha_s = 0.3; no-slip walls from
+// theta_Lun / 2 likewise): an explicit coupling of the step (open; candidates: the lagged theta in
+// the solids pressure gradient, the lagged viscosities), so the default is 0.04. The JJ strip relaxes
+// slowly (the slowest mode is the alpha_s / theta redistribution across the gap): t_end_shear_jj =
+// 2000 shear times leaves a tau spread of 3e-4 at alpha_s = 0.3 (1e-14 at 0.1, 2e-5 at 0.5).
+// Measured at H = 40 d_p, 20 rows: JJ cores deviate from Lun by -4.1 % (alpha_s 0.1), -2.1 % (0.3),
+// +3.5 % (0.5) in theta, each equal to the core's conduction fraction (the walls drain energy at
+// 0.1, 0.3 and feed it at 0.5); a wider gap would shrink it.
 #include <fmt/format.h>
 
 #include <algorithm>
