@@ -112,10 +112,13 @@ bool run_hcs(Context& ctx, json& results, json& checks) {
     for (auto& wk : e.p.w) std::fill(wk.begin(), wk.end(), 0.0);  // rotation starts from rest (frictional runs)
     e.dashpot = damp_cool;
     e.time = 0;
-    e.books = Books{};
-    e.update_kinetic();
     // The stored forces (elastic equilibration: no dashpot) stay valid after the velocity rescale;
-    // books.elastic is that of the current positions.
+    // books.elastic is that of the current positions and stays in E_0 (it used to be reset with the
+    // books: E_0 then lacked the springs of the contacts in progress, +0.46 % of E_0 at alpha_s = 0.1).
+    const double elastic0 = e.books.elastic;
+    e.books = Books{};
+    e.books.elastic = elastic0;
+    e.update_kinetic();
     const double tot0 = e.books.total();
     const double t0 = e.time;
     ctx.series.columns = {"t", "t_over_tau", "theta", "theta_haff", "collisions", "collisions_enskog", "books_total",
@@ -227,8 +230,10 @@ bool run_hcs(Context& ctx, json& results, json& checks) {
                            "equal and opposite pair forces in a periodic box: round-off"));
     checks.push_back(check("energy books: drift / E_0", (e.books.total() - tot0) / tot0, 0.0,
                            cfg.at("tol_books").get<double>(),
-                           "KE (translation + rotation) + elastic + dissipated (normal, tangential, sliding); first "
-                           "order in dt"));
+                           "KE (translation + rotation) + elastic + dissipated (normal, tangential, sliding, rolling) "
+                           "- stiffness work, each booked as the trapezoidal work of its force over its two half "
+                           "kicks: what remains is velocity Verlet's O(dt^2) error (measured 5e-4 of E_0 at "
+                           "t_c/50, alpha_s = 0.1, N = 512)"));
   });
   return complete;
 }
