@@ -63,8 +63,7 @@ struct GtshDufour {
                                                                {"slip", true, 0.0},
                                                                {"dg0_dalpha", true, -1.0}}};
   static constexpr InputValidity validity[] = {{"alpha_s", {1e-12, 0.5}}};
-  static constexpr ParamInfo params[] = {
-      {"eps_m", "1", kinetic::gtsh::default_eps_m, {1e-6, 0.5}, "lubrication cut-off in R_diss (GTSH section 8)"}};
+  static constexpr ParamInfo params[] = {kinetic::gtsh::eps_m_param};
   static constexpr ModelMeta meta{
       "conductivity/gtsh_dufour", "Garzo-Tenneti-Subramaniam-Hrenya Dufour-type coefficient mu (grad alpha_s form)",
       R"(q = -\kappa_s\nabla\theta - \mu_\phi\nabla\alpha_s,\;\mu_\phi = \frac{\theta\,\tfrac{15}{4}\eta_0\,\mu^*}{\alpha_s},\;\mu^*=\mu_k^*\left[1+\tfrac65\alpha_s g_0(1+e)\right])",

@@ -39,8 +39,7 @@ struct GtshFirstOrder {
   double eps_m = kinetic::gtsh::default_eps_m;
   static constexpr auto inputs = kinetic::gtsh::inputs;
   static constexpr InputValidity validity[] = {{"alpha_s", {0.0, 0.5}}};
-  static constexpr ParamInfo params[] = {
-      {"eps_m", "1", kinetic::gtsh::default_eps_m, {1e-6, 0.5}, "lubrication cut-off in R_diss (GTSH section 8)"}};
+  static constexpr ParamInfo params[] = {kinetic::gtsh::eps_m_param};
   static constexpr ModelMeta meta{
       "dissipation/gtsh_first_order", "GTSH first-order (div u) dissipation coefficient C_U",
       R"(\gamma_s = \gamma_{s0} + C_U\nabla\cdot u,\;C_U = \tfrac32\rho_s\alpha_s\theta\,\zeta_U,\;\zeta_U = -2(1-e^2)\alpha_s g_0 + \rho_{11})",

@@ -17,8 +17,7 @@ struct GtshDragDissipation {
   double eps_m = kinetic::gtsh::default_eps_m;
   static constexpr auto inputs = kinetic::gtsh::inputs;
   static constexpr InputValidity validity[] = {{"alpha_s", {0.0, 0.5}}};
-  static constexpr ParamInfo params[] = {
-      {"eps_m", "1", kinetic::gtsh::default_eps_m, {1e-6, 0.5}, "lubrication cut-off in R_diss (GTSH section 8)"}};
+  static constexpr ParamInfo params[] = {kinetic::gtsh::eps_m_param};
   static constexpr ModelMeta meta{
       "fluctuation_exchange/gtsh_drag_dissipation", "GTSH viscous (drag) dissipation of fluctuations",
       R"(\phi_{gs} = -3 n \gamma\theta = -\frac{54\,\alpha_s\mu_g R_{diss}\theta}{d_p^2},\;R_{diss}=1+3\sqrt{\alpha_s/2}+\tfrac{135}{64}\alpha_s\ln\alpha_s+11.26\alpha_s(1-5.1\alpha_s+16.57\alpha_s^2-21.77\alpha_s^3)-\alpha_s g_0\ln\epsilon_m)",
@@ -53,8 +52,7 @@ struct Gtsh {
   double eps_m = kinetic::gtsh::default_eps_m;
   static constexpr auto inputs = kinetic::gtsh::inputs;
   static constexpr InputValidity validity[] = {{"alpha_s", {0.0, 0.5}}};
-  static constexpr ParamInfo params[] = {
-      {"eps_m", "1", kinetic::gtsh::default_eps_m, {1e-6, 0.5}, "lubrication cut-off in R_diss (GTSH section 8)"}};
+  static constexpr ParamInfo params[] = {kinetic::gtsh::eps_m_param};
   static constexpr ModelMeta meta{
       "fluctuation_exchange/gtsh", "GTSH gas-particle exchange (slip production + drag dissipation)",
       R"(\phi_{gs} = \tfrac32\rho_s\alpha_s\xi - 3n\gamma\theta)",

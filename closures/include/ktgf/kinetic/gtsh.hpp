@@ -45,6 +45,10 @@ inline constexpr std::array<StateInput, 8> inputs{
 /// Lubrication cut-off eps_m of R_diss (GTSH section 8; MFiX kintheory EpM = 0.01).
 inline constexpr double default_eps_m = 0.01;
 
+/// The eps_m parameter as every GTSH model that uses R_diss lists it in its metadata.
+inline constexpr ParamInfo eps_m_param{"eps_m", "1", default_eps_m, {1e-6, 0.5},
+                                       "lubrication cut-off (gap / radius) in R_diss (Sangani et al. 1996; GTSH section 8)"};
+
 /// R_diss(phi, chi) = 1 + 3 sqrt(phi/2) + (135/64) phi ln phi + 11.26 phi (1 - 5.1 phi + 16.57 phi^2
 /// - 21.77 phi^3) - phi chi ln eps_m (Sangani, Mo, Tsao & Koch 1996; GTSH eq. 8.1 ff.).
 template <class T> T r_diss(const T& phi, const T& chi, double eps_m = default_eps_m) noexcept {

@@ -22,9 +22,7 @@ struct Gtsh {
   double eps_m = kinetic::gtsh::default_eps_m;
   static constexpr auto inputs = kinetic::gtsh::inputs;
   static constexpr InputValidity validity[] = {{"alpha_s", {0.0, 0.5}}};
-  static constexpr ParamInfo params[] = {
-      {"eps_m", "1", kinetic::gtsh::default_eps_m, {1e-6, 0.5},
-       "lubrication cut-off (gap / radius) in R_diss (Sangani et al. 1996; GTSH section 8)"}};
+  static constexpr ParamInfo params[] = {kinetic::gtsh::eps_m_param};
   static constexpr ModelMeta meta{
       "shear_viscosity/gtsh", "Garzo-Tenneti-Subramaniam-Hrenya (gas-solid Enskog)",
       R"(\mu_s = \eta_k\left[1+\tfrac45\alpha_s g_0(1+e)\right]+\tfrac35\lambda,\;)"
