@@ -127,3 +127,35 @@ TEST(Stress, EveryPointRecordedNoneCrashes) {
     EXPECT_LT(p["reached"].get<double>(), 1.0);
   }
 }
+
+TEST(Stress, StiffDragPointsRecordTheirStepOverTauP) {
+  // 5 um particles in the scene's gas (mu_g = 1.8e-5 Pa s): Stokes tau_p = 2500 (5e-6)^2 / (18 1.8e-5)
+  // = 1.929e-4 s. dt_max = 1.929e-5 s and 1.929 s: the solver's step is 0.1 tau_p and (CFL 1 on 20 cells of 25 mm, u ~ 1.9e-3 m/s:
+  // the CFL bound is ~13 s) 1e4 tau_p; both runs stay finite, bounded and conservative.
+  const double tau_p = 2500 * 5e-6 * 5e-6 / (18 * 1.8e-5);
+  json spec = {{"scene", "tfm_sedimentation.json"},
+               {"set", {{"cells", 20}, {"d_p", 5e-6}, {"fraction_fallen", 0.002}, {"cfl", 1.0}, {"samples", 4},
+                        {"tol_mass", 1e-11}}},
+               {"grid", {{"dt_max", {0.1 * tau_p, 1e4 * tau_p}}}},
+               {"record", {"results.dt_stable_over_tau_p", "results.no_such_result"}},
+               {"max_seconds", 20}};
+  const json rep = run_stress(spec, comparisons, temp_dir("stiff"));
+  ASSERT_EQ(rep["points"].size(), 2u);
+  const double expect[] = {0.1, 1e4};
+  for (int i = 0; i < 2; ++i) {
+    const auto& p = rep["points"][i];
+    EXPECT_TRUE(p["finite"].get<bool>()) << p.dump();
+    EXPECT_TRUE(p["bounded"].get<bool>()) << p.dump();
+    EXPECT_TRUE(p["conservative"].get<bool>()) << p.dump();
+    EXPECT_NEAR(p["recorded"]["results.dt_stable_over_tau_p"].get<double>(), expect[i], 1e-3 * expect[i]) << p.dump();
+    EXPECT_TRUE(p["recorded"]["results.no_such_result"].is_null());  // absent: null, not an error
+  }
+  // a record entry that is not a path string is an error naming the key
+  spec["record"] = {1};
+  try {
+    (void)run_stress(spec, comparisons, temp_dir("stiff_bad"));
+    ADD_FAILURE() << "expected an error";
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find("record[0]"), std::string::npos) << e.what();
+  }
+}

@@ -81,7 +81,7 @@ json run_stress(const json& spec, const fs::path& base, const fs::path& out_dir,
   const auto t0 = std::chrono::steady_clock::now();
   if (!spec.is_object()) throw Error("stress: expected a JSON object");
   require_keys(spec, {"schema", "name", "description", "scene", "set", "grid", "max_seconds", "time_column",
-                      "t_end_path", "mass_tolerance", "note", "full"},
+                      "t_end_path", "mass_tolerance", "record", "note", "full"},
                "");
   if (!spec.contains("scene") || !spec["scene"].is_string()) throw Error("scene: expected a scene file name");
   fs::path scene_file;
@@ -115,6 +115,15 @@ json run_stress(const json& spec, const fs::path& base, const fs::path& out_dir,
   const std::string tcol = spec.value("time_column", "t");
   const std::string tend_path = spec.value("t_end_path", "");
   const double mass_tol = spec.contains("mass_tolerance") ? spec["mass_tolerance"].get<double>() : 1e-10;
+  // summary paths copied into every point's record (e.g. "results.dt_over_tau_p": what a point reached)
+  std::vector<std::string> record_paths;
+  if (spec.contains("record")) {
+    if (!spec["record"].is_array()) throw Error("record: expected an array of summary paths");
+    for (std::size_t i = 0; i < spec["record"].size(); ++i) {
+      if (!spec["record"][i].is_string()) throw Error(fmt::format("record[{}]: expected a summary path string", i));
+      record_paths.push_back(spec["record"][i].get<std::string>());
+    }
+  }
 
   json points = json::array();
   std::map<std::string, std::size_t> counts;
@@ -147,7 +156,8 @@ json run_stress(const json& spec, const fs::path& base, const fs::path& out_dir,
       if (res.contains("min_alpha_s") && res["min_alpha_s"].is_number()) bounded = bounded && res["min_alpha_s"].get<double>() >= -1e-12;
       if (res.contains("max_alpha_s") && res["max_alpha_s"].is_number() && cfg.contains("alpha_max"))
         bounded = bounded && res["max_alpha_s"].get<double>() <= cfg["alpha_max"].get<double>() + 1e-12;
-      if (res.contains("theta_end") && res["theta_end"].is_number()) bounded = bounded && res["theta_end"].get<double>() >= 0;
+      for (const char* k : {"theta_end", "min_theta"})
+        if (res.contains(k) && res[k].is_number()) bounded = bounded && res[k].get<double>() >= 0;
       bool conservative = finite;
       double drift = nan;
       json failed = json::array();
@@ -179,6 +189,17 @@ json run_stress(const json& spec, const fs::path& base, const fs::path& out_dir,
                   {"complete", complete}, {"reached", num(reached)}, {"checks_passed", passed_checks},
                   {"checks_failed", s["checks"].size() - passed_checks}, {"failed_checks", failed},
                   {"mass_drift", num(drift)}, {"run_time_s", s.value("run_time_s", 0.0)}});
+      if (!record_paths.empty()) {
+        json recorded = json::object();
+        for (const auto& path : record_paths) {
+          try {
+            recorded[path] = num(number_at_path(s, path, "record"));
+          } catch (const Error&) {
+            recorded[path] = nullptr;  // absent in this point's summary (e.g. refused before the run)
+          }
+        }
+        rec["recorded"] = recorded;
+      }
     } catch (const registry::NonFiniteResult& e) {
       rec.update({{"status", "non_finite"}, {"message", e.what()}, {"finite", false}, {"reached", 0.0}});
     } catch (const Error& e) {

@@ -70,6 +70,7 @@ bool run_tfm_hcs(Context& ctx, json& results, json& checks) {
   results["theta_haff_end"] = th_end;
   ctx.series.columns = {"scheme", "dt", "t", "theta", "theta_haff"};
   Meter meter;
+  double min_theta = theta0;  // over every run and every step sample (the stress maps' boundedness)
   const std::vector<std::pair<std::string, tfm::TimeScheme>> schemes = {
       {"backward_euler", tfm::TimeScheme::backward_euler}, {"bdf2", tfm::TimeScheme::bdf2}};
   const double total = double(schemes.size() * dts.size());
@@ -87,7 +88,9 @@ bool run_tfm_hcs(Context& ctx, json& results, json& checks) {
       const double every = t_end / 50;
       const bool ok = advance_column(c, ctx, meter, t_end, every, run / total, (run + 1) / total, [&] {
         ctx.series.row({double(si), dt, c.time(), c.theta()[0], haff(theta0, K, c.time())});
+        min_theta = std::min(min_theta, c.theta()[0]);
       });
+      min_theta = std::min(min_theta, c.theta()[0]);
       ++run;
       if (!ok) return false;
       const double err = std::abs(c.theta()[0] - th_end) / th_end;
@@ -113,6 +116,7 @@ bool run_tfm_hcs(Context& ctx, json& results, json& checks) {
                            "time-discretisation error of the finest step (first/second order in dt); the "
                            "Picard iteration converges to 1e-14"));
   }
+  results["min_theta"] = min_theta;
   // the series' scheme column: 0 = backward_euler, 1 = bdf2
   results["series_scheme_codes"] = {{"backward_euler", 0}, {"bdf2", 1}};
   meter.report(ctx, results);
@@ -147,7 +151,9 @@ bool run_tfm_sedimentation(Context& ctx, json& results, json& checks) {
   ctx.series.columns = {"t", "interface_height", "interface_height_exact", "solids_mass_drift"};
   ctx.series.row({0.0, c.interface_height(level), h0, 0.0});
   Meter meter;
-  const bool ok = advance_column(c, ctx, meter, t_end, t_end / 100, 0.0, 1.0, [&] {
+  const int samples = cfg.at("samples").get<int>();
+  if (samples < 4) throw Error(fmt::format("samples: {} (at least 4: the speed fit uses the second half)", samples));
+  const bool ok = advance_column(c, ctx, meter, t_end, t_end / samples, 0.0, 1.0, [&] {
     ctx.series.row({c.time(), c.interface_height(level), h0 + u_hs * c.time(), c.diagnostics().solids_mass / m0 - 1});
   });
   if (!ok) return false;
@@ -163,6 +169,13 @@ bool run_tfm_sedimentation(Context& ctx, json& results, json& checks) {
   results["interface_error_m"] = h_num - h_exact;
   results["interface_tolerance_m"] = tol_abs;
   results["dx"] = c.dx();
+  // how stiff the drag was per step: the mean step taken (the sampling interval t_end/samples
+  // truncates steps) and the solver's own step from the final state, against the Stokes
+  // relaxation time
+  const double tau_p = s.rho_s * s.d_p * s.d_p / (18 * s.mu_g);
+  results["tau_p_stokes"] = tau_p;
+  results["dt_over_tau_p"] = c.steps() > 0 ? c.time() / double(c.steps()) / tau_p : 0.0;
+  results["dt_stable_over_tau_p"] = c.stable_dt(s.dt_max) / tau_p;
   results["solids_mass_drift"] = d.solids_mass / m0 - 1;
   results["min_alpha_s"] = d.min_alpha;
   results["max_alpha_s"] = d.max_alpha;
@@ -309,6 +322,7 @@ SceneKind tfm_sedimentation_scene() {
   d["dt_max"] = 2e-4;
   d["cfl"] = 0.4;
   d["fraction_fallen"] = 0.25;
+  d["samples"] = 100;
   d["tol_front_cells"] = 3.0;
   d["tol_front_speed"] = 0.03;
   d["tol_mass"] = 1e-13;

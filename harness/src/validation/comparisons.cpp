@@ -5,7 +5,8 @@
 //                 harness/comparisons/shear_tfm_vs_dem.json (homogeneous shear, Lun alpha = 1
 //                 and 1.6 against DEM Lees-Edwards), one record per (metric, run).
 //   scene_stress  quick stress maps of the DEM (dem_hcs: dt/t_c x alpha_s) and the two-fluid
-//                 column (tfm_sedimentation: dilute limit to dense x CFL; stiff drag), one record per
+//                 column (tfm_sedimentation: dilute limit to dense x CFL; stiff drag dt/tau_p 0.1 to
+//                 1e4; tfm_hcs: theta toward zero, dense, stiff cooling), one record per
 //                 point: pass = the point ended finite and bounded, or was refused with a message.
 // Reports (report.json / stress.json and the SVGs) go to <out>/compare/... and <out>/stress/...
 #include <fmt/format.h>
@@ -117,7 +118,8 @@ Section scene_stress_section() {
   s.run = [](const ValidationOptions& opt) {
     SectionResult r;
     const fs::path dir = fs::path(KTGF_SOURCE_DIR) / "harness" / "comparisons";
-    for (const char* f : {"stress_dem_hcs.json", "stress_tfm_sedimentation.json"}) {
+    for (const char* f : {"stress_dem_hcs.json", "stress_tfm_sedimentation.json", "stress_tfm_stiff_drag.json",
+                          "stress_tfm_theta.json"}) {
       const json spec = with_full_block(read_json_file(dir / f), opt.full);
       const json rep = run_stress(spec, dir, opt.out_dir / "stress" / fs::path(f).stem());
       for (const auto& p : rep["points"]) {

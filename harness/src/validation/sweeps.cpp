@@ -1,5 +1,7 @@
 // Section `sweeps`: resolution sweeps (ktgf.sweep/1) of harness/comparisons/sweep_*.json that
-// run quickly: the 1D manufactured solution against the grid (observed order checked against
+// run quickly: the two-fluid 0D cooling against dt (BE order 1, BDF2 order 2, checked), the DEM
+// pair restitution against dt/t_c (order 1, checked), the DEM HCS theta(tau) against N (reported:
+// model error plus finite-N noise, no order), the 1D manufactured solution against the grid (observed order checked against
 // the expected first order), the 2D bubbling bed's bed height and pressure drop against its
 // finest grid (order reported; pass = every rung finished with finite values; quick: 5 grids x 1.5 s of bed, ~7 s), and
 // the 2D manufactured solution when its sweep file exists. --full merges each file's "full" block
@@ -23,7 +25,8 @@ Section sweeps_section() {
   s.run = [](const ValidationOptions& opt) {
     SectionResult r;
     const fs::path dir = fs::path(KTGF_SOURCE_DIR) / "harness" / "comparisons";
-    for (const char* f : {"sweep_tfm_mms_grid.json", "sweep_tfm_mms_2d_grid.json", "sweep_tfm_bubbling_bed_grid.json"}) {
+    for (const char* f : {"sweep_tfm_hcs_dt.json", "sweep_tfm_mms_grid.json", "sweep_tfm_mms_2d_grid.json",
+                          "sweep_dem_restitution_dt.json", "sweep_dem_hcs_n.json", "sweep_tfm_bubbling_bed_grid.json"}) {
       if (!fs::exists(dir / f)) continue;
       const json spec = with_full_block(read_json_file(dir / f), opt.full);
       const json rep = run_sweep(spec, dir, opt.out_dir / "sweep" / fs::path(f).stem());

@@ -305,9 +305,19 @@ void Column::theta_step(double dt, const std::vector<double>& alpha_n, const std
   const double a_cap = s_.alpha_max - 1e-6;
   const double k32 = 1.5 * s_.rho_s;
   // Old-level part of the time derivative of alpha theta, and explicit upwind advection.
-  std::vector<double> rhs(N), adv(N, 0.0), div(N, 0.0);
-  for (std::size_t k = 0; k < N; ++k)
+  // BDF2 positivity fallback: where the old-level part c1 q^n - c2 q^{n-1} is not positive (fast
+  // cooling, q^{n-1} > (c1/c2) q^n: stiff dissipation with K sqrt(theta) dt >> 1), BDF2 has no
+  // positive solution and the clip would set theta = 0, a fixed point of the cooling law. That cell
+  // takes a backward-Euler step instead (first order there, positive). Measured on tfm_hcs at
+  // alpha_s = 0.6, theta0 = 1, dt = 5e-4 s (K sqrt(theta0) dt = 5): theta fell to 0 at step 2.
+  std::vector<double> rhs(N), c0k(N, c0), adv(N, 0.0), div(N, 0.0);
+  for (std::size_t k = 0; k < N; ++k) {
     rhs[k] = b.c1 * alpha_n[k] * theta_n[k] - b.c2 * alpha_prev_[k] * theta_prev_[k];
+    if (b.c2 > 0 && !(rhs[k] > 0) && alpha_n[k] * theta_n[k] > 0) {
+      rhs[k] = alpha_n[k] * theta_n[k] / dt;
+      c0k[k] = 1.0 / dt;
+    }
+  }
   if (s_.momentum && N > 1) {
     std::vector<double> q(N);
     for (std::size_t k = 0; k < N; ++k) q[k] = alpha_n[k] * theta_n[k];
@@ -361,7 +371,7 @@ void Column::theta_step(double dt, const std::vector<double>& alpha_n, const std
             if (div[k] > 0) sink += pi[k] * div[k];
             else src += -pi[k] * div[k] * th[k];
             const double num = k32 * (rhs[k] - adv[k]) + src + (se.empty() ? 0.0 : se[k]);
-            const double next = std::max(num, 0.0) / (k32 * c0 * a + sink);
+            const double next = std::max(num, 0.0) / (k32 * c0k[k] * a + sink);
             change = std::max(change, std::abs(next - th[k]));
             scale = std::max(scale, std::abs(next));
             th[k] = next;

@@ -20,7 +20,7 @@ double haff(double theta0, double alpha, double g0, double e, double d, double t
   return theta0 / (s * s);
 }
 
-double hcs_error(TimeScheme scheme, double dt, double t_end) {
+double hcs_error(TimeScheme scheme, double dt, double t_end, double alpha = 0.3) {
   ColumnSetup s;
   s.cells = 1;
   s.momentum = false;
@@ -31,7 +31,7 @@ double hcs_error(TimeScheme scheme, double dt, double t_end) {
   s.d_p = 1e-3;
   s.closures.radial = radial_distribution::CarnahanStarling{};
   Column c(s);
-  const double alpha = 0.3, theta0 = 1.0;
+  const double theta0 = 1.0;
   c.initialise({alpha}, theta0);
   c.run_until(t_end);
   const double g0 = (1 - alpha / 2) / std::pow(1 - alpha, 3);  // Carnahan-Starling
@@ -52,6 +52,19 @@ TEST(TfmColumn, HomogeneousCoolingFollowsHaffWithObservedOrders) {
   EXPECT_NEAR(order_be, 1.0, 0.1) << be1 << " " << be2;
   EXPECT_NEAR(order_bdf2, 2.0, 0.1) << bd1 << " " << bd2;
   EXPECT_LT(bd2, 2e-4);
+}
+
+TEST(TfmColumn, Bdf2StiffCoolingStaysPositiveAndFollowsHaff) {
+  // alpha_s = 0.6 (Carnahan-Starling g0 = 10.9): K = 8 (1 - 0.64) 10.9 0.6 / (1e-3 sqrt(pi)) = 1.06e4 1/s,
+  // so K sqrt(theta0) dt = 5.3 at dt = 5e-4 s. After the first (backward-Euler) step theta ~ 0.05,
+  // and BDF2's old-level part 2 q^1 - q^0 / 2 is negative: without the positivity fallback the
+  // step clipped theta to 0, a fixed point of the cooling law (relative error 1 for ever).
+  // Haff at t = 0.05 s: theta = 1 / (1 + 1.06e4 * 0.05 / 2)^2 = 1.4e-5.
+  const double e_stiff = hcs_error(TimeScheme::bdf2, 5e-4, 0.05, 0.6);
+  EXPECT_LT(e_stiff, 0.05);
+  // and it converges: ten times smaller steps (K sqrt(theta0) dt = 0.53, the fallback acts at most
+  // in the first steps) give more than ten times less error (measured 2.9e-2 -> 1.3e-3)
+  EXPECT_LT(hcs_error(TimeScheme::bdf2, 5e-5, 0.05, 0.6), 0.1 * e_stiff);
 }
 
 TEST(TfmColumn, ThetaStaysNonNegativeForHugeSteps) {

@@ -87,6 +87,9 @@ class Column {
   double step(double dt_limit);
   /// Advance to time t_end [s].
   void run_until(double t_end);
+  /// The step the next call to step(dt_limit) would take from the current state [s] (CFL bound,
+  /// dt_max and dt_limit).
+  [[nodiscard]] double stable_dt(double dt_limit) const;
 
   [[nodiscard]] double time() const { return time_; }
   [[nodiscard]] std::size_t steps() const { return steps_; }
@@ -104,7 +107,6 @@ class Column {
   [[nodiscard]] double sediment_height(double level) const;
 
  private:
-  double stable_dt(double dt_limit) const;
   struct Bdf {
     double c0, c1, c2;
   };
