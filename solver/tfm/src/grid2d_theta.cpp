@@ -29,15 +29,24 @@ void Grid2D::theta_transport(double dt) {
     return v;
   };
   auto &rhs0 = buf(), &sig = buf(), &dvu = buf(), &slip = buf(), &g0 = buf(), &pi1 = buf(), &th = buf(),
-       &rhs = buf();
+       &rhs = buf(), &c0k = buf();
   tsink_.assign(nc, 0.0);
   tsrc_.assign(nc, 0.0);
   tkap_.assign(nc, 0.0);
 
   // old level of the time derivative, explicit TVD advection of theta with the step's solids fluxes
-  for (std::size_t c = 0; c < nc; ++c)
-    rhs0[c] = bdf2 ? k32 * (b.c1 * alpha_n_[c] * theta_n_[c] - b.c2 * alpha_prev_[c] * theta_prev_[c])
-                   : k32 * b.c0 * alpha_n_[c] * theta_n_[c];
+  // BDF2 positivity fallback (as the 1D column): where BDF2's old-level part c1 q^n - c2 q^{n-1}
+  // is not positive (stiff cooling, q^{n-1} > (c1/c2) q^n) it has no positive solution and the
+  // clip would set theta = 0 for ever; that cell takes a backward-Euler step (c0 = 1/dt).
+  for (std::size_t c = 0; c < nc; ++c) {
+    const double qn = alpha_n_[c] * theta_n_[c];
+    c0k[c] = b.c0;
+    rhs0[c] = bdf2 ? k32 * (b.c1 * qn - b.c2 * alpha_prev_[c] * theta_prev_[c]) : k32 * b.c0 * qn;
+    if (bdf2 && !(rhs0[c] > 0) && qn > 0) {
+      c0k[c] = 1.0 / dt;
+      rhs0[c] = k32 * qn / dt;
+    }
+  }
   const std::vector<double>& tn = theta_n_;
   const bool per = s_.periodic_x;
   auto wc = [&](int i) { return per ? wrap_i(i) : i; };
@@ -232,7 +241,7 @@ void Grid2D::theta_transport(double dt) {
     if (!conduct) {
       for (std::size_t c = 0; c < nc; ++c) {
         const double a = std::max(alpha_[c], s_.alpha_floor);
-        const double next = rhs[c] / ((k32 * b.c0 * a + tsink_[c]) * V);
+        const double next = rhs[c] / ((k32 * c0k[c] * a + tsink_[c]) * V);
         change = std::max(change, std::abs(next - th[c]));
         scale = std::max(scale, next);
         th[c] = next;
@@ -246,7 +255,7 @@ void Grid2D::theta_transport(double dt) {
           },
           s_.closures.conductivity);
       for (std::size_t c = 0; c < nc; ++c)
-        ta_.diag[c] = (k32 * b.c0 * std::max(alpha_[c], s_.alpha_floor) + tsink_[c]) * V;
+        ta_.diag[c] = (k32 * c0k[c] * std::max(alpha_[c], s_.alpha_floor) + tsink_[c]) * V;
       std::fill(ta_.east.begin(), ta_.east.end(), 0.0);
       std::fill(ta_.north.begin(), ta_.north.end(), 0.0);
       for (int j = 0; j < ny; ++j)
@@ -265,7 +274,7 @@ void Grid2D::theta_transport(double dt) {
           ta_.diag[c] += t;
           ta_.diag[c + NX] += t;
         }
-      auto& x = twork_[8];  // solution buffer (warm start: the iterate)
+      auto& x = twork_[9];  // solution buffer (warm start: the iterate), after the buf() slots 0-8
       x = th;
       tpcg_.solve(ta_, rhs, x, 1e-12, 5000, 1e-200);
       for (std::size_t c = 0; c < nc; ++c) {

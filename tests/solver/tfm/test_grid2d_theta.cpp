@@ -46,7 +46,7 @@ double dissipation_c(const Grid2DSetup& s, double alpha) {
       s.closures.base.dissipation);
 }
 
-double haff_error(TimeScheme scheme, int steps, double* theta_out = nullptr) {
+double haff_error(TimeScheme scheme, int steps, double* theta_out = nullptr, double cooling_times = 2) {
   Grid2DSetup s = box(4, 4, 0.02, 0.02);
   s.g = 0.0;
   s.u_inlet = 0.0;
@@ -58,7 +58,7 @@ double haff_error(TimeScheme scheme, int steps, double* theta_out = nullptr) {
   const double c = dissipation_c(s, alpha);
   // theta(t) = th0 / (1 + c sqrt(th0) t / (3 rho_s alpha))^2; t_end = 2 cooling times
   const double tau = 3 * s.rho_s * alpha / (c * std::sqrt(th0));
-  const double t_end = 2 * tau;
+  const double t_end = cooling_times * tau;
   s.dt_max = t_end / steps;
   Grid2D g(s);
   g.initialise(std::vector<double>(16, alpha), th0);
@@ -89,6 +89,19 @@ TEST(TfmGrid2DTheta, HomogeneousCoolingFollowsHaffsLawSecondOrderBdf2) {
   EXPECT_NEAR(p2, 2.0, 0.15) << e1 << " " << e2 << " " << e3;
   EXPECT_GT(std::log2(e1 / e2), 1.7);
   EXPECT_LT(e3, 1e-3);
+}
+
+TEST(TfmGrid2DTheta, Bdf2StiffCoolingStaysPositive) {
+  // 20 steps over 200 cooling times: c sqrt(theta) dt / (3 rho_s alpha) = 10 per step. After the
+  // first (backward-Euler) step q^1 < q^0 / 4, so BDF2's old-level part 2 q^1 - q^0 / 2 is negative;
+  // without the positivity fallback theta was clipped to 0 there and stayed 0 (error 1).
+  // Haff at 200 cooling times: theta0 / 201^2 = 2.5e-7.
+  double th = 0;
+  const double e_bdf2 = haff_error(TimeScheme::bdf2, 20, &th, 200);
+  const double e_be = haff_error(TimeScheme::backward_euler, 20, nullptr, 200);
+  EXPECT_GT(th, 0.0);
+  EXPECT_LT(e_bdf2, 0.5) << e_bdf2 << " (backward Euler " << e_be << ")";
+  EXPECT_LE(e_bdf2, e_be * 1.0001);  // no worse than backward Euler with the same steps
 }
 
 namespace {
