@@ -29,6 +29,23 @@ template <class T> kinetic::State<T> state(T a, T th, T e, T g0) {
   return s;
 }
 
+/// The hand-value state of the kinetic families' tests (their hand calculations are written for it):
+/// alpha_s = a [1], restitution e [1], g0 [1], theta [m^2/s^2]; rho_s = 2500 kg/m^3, d_p = 5e-4 m,
+/// l_char = 0.05 m (for the mean-free-path limiters), alpha_max = 0.64.
+inline kinetic::State<double> hand_state(double a = 0.4, double e = 0.9, double g0 = 3.0, double theta = 0.01) {
+  kinetic::State<double> s;
+  s.alpha_s = a; s.rho_s = 2500; s.d_p = 5e-4; s.theta = theta; s.e = e; s.g0 = g0;
+  s.l_char = 0.05; s.alpha_max = 0.64;
+  return s;
+}
+
+/// m / dilute(state) at alpha_s = a (default 1e-9), g0 = 1, restitution e, on the hand-value state:
+/// the dilute Chapman-Enskog ratio (1 where the source has that limit).
+template <class M, class Dilute> double dilute_ratio(const M& m, Dilute dilute, double e, double a = 1e-9) {
+  const auto s = hand_state(a, e, 1.0);
+  return m(s) / dilute(s);
+}
+
 /// Finite and >= 0 for alpha_s in [0, 0.6], theta in [1e-8, 1e3], e in [0, 1], slip 0 and 2 m/s.
 template <class M> void expect_finite_non_negative_over_grid(const M& m) {
   for (double a : {0.0, 1e-6, 0.05, 0.2, 0.4, 0.6})

@@ -11,6 +11,7 @@
 #include "ktgf/registry/registry.hpp"
 #include "ktgf/shear_viscosity/collisional.hpp"
 #include "support/closure_checks.hpp"
+#include "support/kinetic_checks.hpp"
 
 using namespace ktgf;
 using namespace ktgf::bulk_viscosity;
@@ -18,9 +19,7 @@ using S = kinetic::State<double>;
 
 namespace {
 S state(double a = 0.4, double e = 0.9, double g0 = 3.0, double theta = 0.01) {
-  S s;
-  s.alpha_s = a; s.rho_s = 2500; s.d_p = 5e-4; s.theta = theta; s.e = e; s.g0 = g0;
-  return s;
+  return test::kin::hand_state(a, e, g0, theta);
 }
 }  // namespace
 

@@ -13,6 +13,7 @@
 #include "ktgf/radial_distribution/carnahan_starling.hpp"
 #include "ktgf/registry/registry.hpp"
 #include "support/closure_checks.hpp"
+#include "support/kinetic_checks.hpp"
 
 using namespace ktgf;
 using namespace ktgf::conductivity;
@@ -21,16 +22,12 @@ using S = kinetic::State<double>;
 namespace {
 constexpr double PI = 3.141592653589793;
 S state(double a = 0.4, double e = 0.9, double g0 = 3.0, double theta = 0.01) {
-  S s;
-  s.alpha_s = a; s.rho_s = 2500; s.d_p = 5e-4; s.theta = theta; s.e = e; s.g0 = g0;
-  s.l_char = 0.05; s.alpha_max = 0.64;
-  return s;
+  return test::kin::hand_state(a, e, g0, theta);
 }
 // kappa_dil = 75/384 * 2500 * 5e-4 * sqrt(0.01 pi) = 0.1953125 * 1.25 * 0.1772454 = 0.0432728
 constexpr double kappa_dil = 0.04327279909437295;
 template <class M> double dilute_ratio(const M& m, double e, double a = 1e-9) {
-  const S s = state(a, e, 1.0);
-  return m(s) / kinetic::dilute_conductivity(s);
+  return test::kin::dilute_ratio(m, [](const S& s) { return kinetic::dilute_conductivity(s); }, e, a);
 }
 }  // namespace
 

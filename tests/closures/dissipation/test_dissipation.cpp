@@ -10,6 +10,7 @@
 #include "ktgf/radial_distribution/carnahan_starling.hpp"
 #include "ktgf/registry/registry.hpp"
 #include "support/closure_checks.hpp"
+#include "support/kinetic_checks.hpp"
 
 using namespace ktgf;
 using namespace ktgf::dissipation;
@@ -17,9 +18,7 @@ using S = kinetic::State<double>;
 
 namespace {
 S state(double a = 0.4, double e = 0.9, double g0 = 3.0, double theta = 0.01) {
-  S s;
-  s.alpha_s = a; s.rho_s = 2500; s.d_p = 5e-4; s.theta = theta; s.e = e; s.g0 = g0;
-  return s;
+  return test::kin::hand_state(a, e, g0, theta);
 }
 }  // namespace
 

@@ -16,6 +16,7 @@
 #include "ktgf/shear_viscosity/lun.hpp"
 #include "ktgf/shear_viscosity/syamlal_obrien.hpp"
 #include "support/closure_checks.hpp"
+#include "support/kinetic_checks.hpp"
 
 using namespace ktgf;
 using namespace ktgf::shear_viscosity;
@@ -25,16 +26,12 @@ namespace {
 constexpr double PI = 3.141592653589793;
 // rho_s = 2500 kg/m3, d = 0.5 mm, theta = 0.01 m2/s2, e = 0.9, g0 = 3, alpha_s = 0.4
 S state(double a = 0.4, double e = 0.9, double g0 = 3.0, double theta = 0.01) {
-  S s;
-  s.alpha_s = a; s.rho_s = 2500; s.d_p = 5e-4; s.theta = theta; s.e = e; s.g0 = g0;
-  s.l_char = 0.05; s.alpha_max = 0.64;
-  return s;
+  return test::kin::hand_state(a, e, g0, theta);
 }
 // mu_dil = 5/96 * 2500 * 5e-4 * sqrt(pi * 0.01) = 0.065104 * 0.17725 = 0.0115394 Pa s
 constexpr double mu_dil = 0.011539413091832788;
 template <class M> double dilute_ratio(const M& m, double e, double a = 1e-9) {
-  const S s = state(a, e, 1.0);
-  return m(s) / kinetic::dilute_viscosity(s);
+  return test::kin::dilute_ratio(m, [](const S& s) { return kinetic::dilute_viscosity(s); }, e, a);
 }
 }  // namespace
 

@@ -12,6 +12,7 @@
 #include "ktgf/solids_pressure/lun.hpp"
 #include "ktgf/solids_pressure/ma_ahmadi.hpp"
 #include "support/closure_checks.hpp"
+#include "support/kinetic_checks.hpp"
 
 using namespace ktgf;
 using namespace ktgf::solids_pressure;
@@ -19,9 +20,7 @@ using S = kinetic::State<double>;
 
 namespace {
 S state(double a = 0.4, double e = 0.9, double g0 = 2.0, double theta = 0.01) {
-  S s;
-  s.alpha_s = a; s.rho_s = 2500; s.d_p = 5e-4; s.theta = theta; s.e = e; s.g0 = g0; s.alpha_max = 0.64;
-  return s;
+  return test::kin::hand_state(a, e, g0, theta);
 }
 }  // namespace
 
