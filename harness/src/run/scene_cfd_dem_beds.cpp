@@ -27,6 +27,8 @@
 // 0.999 but moves the fixed-bed dp to -8 % of the face-voidage Ergun sum).
 #include <memory>
 
+#include "ktgf/harness/stats.hpp"
+#include "ktgf/numerics/root.hpp"
 #include "ktgf/registry/registry.hpp"
 #include "scene_cfd_dem_common.hpp"
 
@@ -93,17 +95,55 @@ bool run_packed_bed(Context& ctx, json& results, json& checks) {
       return;
     }
     const BedState bed = bed_state(gas);
-    // bed-average solids fraction: solids volume over area x bed height, the height from the
-    // volume centroid (H = 2 <y>_V for a bed standing on the floor), as eps_mf is measured
+    // The settled bed's voidage. U_mf ~ eps^3 / (1 - eps) moves ~10 % per 0.01 of alpha_s, so the
+    // prediction needs the packing of this run, measured robustly:
+    //  - the deposited face voidage (the field the gas and the particles' drag see): the force
+    //    balance of the same drag law face by face, sum_f beta(eps_f, U/eps_f) U/eps_f^2 dy_f =
+    //    weight (the two-fluid form of fluidization/u_mf_force_balance over the bed's own profile,
+    //    walls and surface included) -> u_mf_predicted, which sets the ladder;
+    //  - the bed-average alpha_s = V_s / (A H), H where the deposited eps_s profile falls to half the
+    //    interior value (the mean surface: a symmetric kernel keeps the half point of a step), for
+    //    the catalogue's uniform fluidization/u_mf_force_balance (-> u_mf_catalogue_uniform).
+    // The former estimate, H = 2 <y>_V after settling, moved by 3 % between seeds (the sparse top
+    // layer and the loose floor layer weigh in the centroid): alpha_s 0.634 / 0.652 / 0.640 / 0.640
+    // and the prediction 0.452 / 0.398 / 0.448 / 0.448 m/s for seeds 1-4 (observed 0.483 / 0.447 /
+    // 0.477 / 0.479 m/s: +6.9 / +12.2 / +6.7 / +6.9 %).
     double yv = 0;
     for (std::size_t i = 0; i < e.p.size(); ++i) yv += Particles<D>::measure(e.p.r[i]) * e.p.x[up][i];
-    const double h_bed = 2 * yv / vs, phi_avg = vs / (area * h_bed);
-    // the catalogue's U_mf for the same drag law at the bed's own solids fraction
+    const double h_centroid = 2 * yv / vs, phi_centroid = vs / (area * h_centroid);
+    const std::vector<double> eg_settled = gas.eps_g_face;
+    const std::vector<double> es_settled = gas.eps_s;
+    double h_half = gas.dy() * gas.cells();
+    for (int k = bed.hi; k < gas.cells(); ++k) {
+      const double lo = es_settled[std::size_t(k - 1)], hi = es_settled[std::size_t(k)], half = 0.5 * bed.phi;
+      if (hi <= half && lo > half) {
+        h_half = (double(k) - 0.5 + (lo - half) / (lo - hi)) * gas.dy();
+        break;
+      }
+    }
+    const double phi_avg = vs / (area * h_half), h_bed = h_half;
+    // the catalogue's uniform U_mf for the same drag law at the bed-average solids fraction
     const registry::Entry& umf_e = registry::get("fluidization/u_mf_force_balance");
     const registry::ResolvedParams upar =
         registry::resolve(umf_e, {{"drag", std::string(drag.id())}, {"alpha_s_mf", phi_avg}});
     const registry::NamedPoint upt{{"d_p", b.d}, {"rho_s", b.rho}, {"rho_g", rho_g}, {"mu_g", mu_g}, {"g", g}};
-    const double u_mf_pred = registry::evaluate(umf_e, upar, std::span<const registry::NamedPoint>(&upt, 1)).values[0];
+    const double u_mf_uniform = registry::evaluate(umf_e, upar, std::span<const registry::NamedPoint>(&upt, 1)).values[0];
+    // the same drag law's force balance over the settled face voidage
+    const cp::Grid<1> grid1 = gas.grid(up);
+    auto field_dp = [&](const std::vector<double>& egf, double U) {
+      double dr = 0;
+      drag.visit([&](const auto& law) {
+        for (std::size_t f = 0; f < egf.size(); ++f) {
+          const double eg = egf[f], ctrl = grid1.volume(cp::GasColumn::faces_loc, int(f)) / area;
+          if (eg >= 1.0) continue;
+          const double slip = U / eg;
+          dr += law(1 - eg, rho_g, mu_g, b.d, slip, 1.0) * slip / eg * ctrl;
+        }
+      });
+      return dr;
+    };
+    const double u_mf_pred = numerics::brent_expanding([&](double U) { return field_dp(eg_settled, U) / weight - 1.0; },
+                                                       0.0, 1e-3, 1e3, "cfd_dem_packed_bed: U_mf over the settled voidage");
     json runs = json::array();
     std::vector<double> us, dps;
     for (std::size_t li = 0; li < ladder.size(); ++li) {
@@ -195,9 +235,15 @@ bool run_packed_bed(Context& ctx, json& results, json& checks) {
     } else if (np == 1) {
       fa = r1 / s11;
     }
+    // the fluidised branch: the measured plateau (mean dp of the fluidised points), else the weight
+    double plateau = 0;
+    int nf = 0;
+    for (std::size_t i = 0; i < us.size(); ++i)
+      if (ladder[i] >= fluidised_above) plateau += dps[i], ++nf;
+    plateau = nf ? plateau / nf : weight;
     if (np >= 1) {
-      const double disc = fa * fa + 4 * fb * weight;
-      u_mf_obs = (std::abs(fb) > 1e-300 && disc >= 0) ? (-fa + std::sqrt(disc)) / (2 * fb) : weight / fa;
+      const double disc = fa * fa + 4 * fb * plateau;
+      u_mf_obs = (std::abs(fb) > 1e-300 && disc >= 0) ? (-fa + std::sqrt(disc)) / (2 * fb) : plateau / fa;
     } else {
       ctx.warn("no fixed-bed point below packed_fit_max x weight: no observed U_mf");
     }
@@ -208,6 +254,11 @@ bool run_packed_bed(Context& ctx, json& results, json& checks) {
     results["bed_probe_cells"] = {bed.lo, bed.hi};
     results["bed_weight_per_area"] = weight;
     results["u_mf_predicted"] = u_mf_pred;
+    results["u_mf_prediction"] = "the drag law's force balance over the settled bed's deposited face voidage";
+    results["u_mf_catalogue_uniform"] = u_mf_uniform;
+    results["bed_height_centroid"] = h_centroid;
+    results["bed_solids_fraction_centroid"] = phi_centroid;
+    results["fluidised_plateau"] = {{"pressure_drop_minus_head", plateau}, {"points", nf}};
     results["u_mf_observed"] = u_mf_obs;
     results["fixed_bed_fit"] = {{"a", fa}, {"b", fb}, {"points", np}};
     results["kernel"] = opt.kernel.name();
@@ -216,13 +267,22 @@ bool run_packed_bed(Context& ctx, json& results, json& checks) {
     results["cells"] = box.cells;
     results["n_particles"] = e.p.size();
     results["run_cpu_s"] = cpu_seconds() - tw0;
-    if (np >= 1)
-      checks.push_back(check("observed U_mf (fixed-bed fit meets the bed weight) vs fluidization/u_mf_force_balance "
-                             "(same drag, the bed-average alpha_s)",
+    if (np >= 1) {
+      checks.push_back(check("observed U_mf (fixed-bed fit meets the fluidised plateau) vs the same drag law's force "
+                             "balance over the settled bed's deposited voidage",
                              u_mf_obs, u_mf_pred, num(cfg, "tol_umf"),
-                             "the force balance is uniform at the bed-average solids fraction, the DEM bed is denser "
-                             "inside and looser at the floor and the surface (Ergun is nonlinear in eps); the fit "
-                             "is through the ladder's fixed-bed points only"));
+                             "both from this run's packing (no fixed eps_mf): the fixed-bed dp runs 1.3-1.5 % below "
+                             "the drag-law sum (drag per particle at its interpolated phi and slip vs the face "
+                             "average; nonlinear), i.e. ~+1.2 % in U_mf; the fit is a two-parameter Ergun form through "
+                             "the fixed-bed points extrapolated to the plateau, and the bed rearranges slightly under "
+                             "the gas (the settled field is the one before the gas is on)"));
+      // the catalogue's uniform balance at the bed-average alpha_s, reported (not a check): the
+      // settled profile is not uniform (a loose floor layer, and the top surface spread by the
+      // kernel over +-3 d at low alpha_s, where the drag per solids volume is small), so the
+      // uniform prediction sits 7-10 % below the profile's, which the DEM bed follows
+      results["u_mf_observed_over_catalogue_uniform"] = u_mf_obs / u_mf_uniform;
+      results["u_mf_predicted_over_catalogue_uniform"] = u_mf_pred / u_mf_uniform;
+    }
     results["throughput"] = throughput(e, gas, drag, opt, whole(cfg, "throughput_gas_steps", 1), ctx);
   });
   return complete;
@@ -316,11 +376,14 @@ bool run_binary_bed(Context& ctx, json& results, json& checks) {
     mb.area = area;
     mb.head = rho_g * g * height;
     double s_seg = 0;
+    std::vector<double> dp_series, floor_series;  // every gas step of the averaging window
     const bool ok = run_until(*cpl, e, ctx, t0 + t_fluid, 0.2, 1.0, [&] {
       row();
       if (e.time < t_a) return;
       s_seg += segregation<E::dim>(e.p);
       mb.sample(e, gas);
+      dp_series.push_back(gas.pressure_drop() - mb.head);
+      floor_series.push_back(-e.wall_load[0][up] / area);
     });
     if (!ok) {
       complete = false;
@@ -338,6 +401,24 @@ bool run_binary_bed(Context& ctx, json& results, json& checks) {
     results["floor_load_per_area"] = mb.floor();
     results["dp_plus_floor_over_weight"] = (dp + mb.floor()) / weight;
     results["momentum_balance"] = mb.out(weight);
+    {
+      // where the weight the gas does not carry goes: the floor's contact load over the window
+      // (fraction of gas steps with the bed on the floor, its mean while loaded) and the breathing
+      // of the 1D bed (dp fluctuation, dominant frequency, batch-means uncertainty of the mean)
+      const SeriesStats sdp = summarize(dp_series, 0);
+      std::size_t loaded = 0;
+      double on = 0;
+      for (double x : floor_series)
+        if (x > 0) ++loaded, on += x;
+      results["floor_contact"] = {
+          {"loaded_fraction_of_gas_steps", double(loaded) / double(std::max<std::size_t>(1, floor_series.size()))},
+          {"mean_load_while_loaded_over_weight", loaded ? on / double(loaded) / weight : 0.0},
+          {"mean_load_over_weight", mb.floor() / weight}};
+      results["pressure_drop_series"] = {{"mean_over_weight", sdp.mean / weight},
+                                         {"std_over_weight", sdp.std_dev / weight},
+                                         {"uncertainty_of_mean_over_weight", sdp.uncertainty() / weight},
+                                         {"dominant_frequency_hz", dominant_frequency(dp_series, cpl->dt_gas())}};
+    }
     results["polydisperse_drag"] = drag.polydisperse;
     results["exchange"] = books_out(cpl->books);
     results["kernel"] = opt.kernel.name();
@@ -381,7 +462,7 @@ SceneKind cfd_dem_packed_bed_scene() {
   d["fluidised_above"] = 1.2;
   d["packed_fit_max"] = 0.9;
   d["tol_ergun"] = 0.05;
-  d["tol_umf"] = 0.1;
+  d["tol_umf"] = 0.05;
   return {"cfd_dem_packed_bed",
           "two-way CFD-DEM packed/fluidised bed: dp vs Ergun below U_mf, vs bed weight above; observed vs catalogue U_mf",
           d, run_packed_bed};

@@ -61,6 +61,26 @@ TEST(CfdDemBeds, PackedBedFluidisedCarriesTheWeight) {
   EXPECT_NEAR(d(s["results"], "u_mf_observed") / d(s["results"], "u_mf_predicted"), 1.0, 0.1);
 }
 
+// The observed U_mf against the prediction from this run's own packing, for a seed whose bed packs
+// denser than the others: with the former prediction (catalogue balance at alpha_s = V_s / (A 2<y>_V))
+// seed 2 gave +12.2 % (seeds 1, 3, 4: +6.7..+6.9 %). The prediction over the settled face voidage
+// (u_mf_predicted) must hold within tol_umf = 5 % (checked by run()); the half-height bed-average
+// alpha_s must agree with the interior cells' mean within 0.02 (a loose floor / surface only), and
+// the catalogue's uniform balance at it lies below the profile's prediction (the smeared surface).
+TEST(CfdDemBeds, PackedBedObservedUmfFromItsOwnPacking_Seed2) {
+  const json s = run({{"scene", "cfd_dem_packed_bed"},
+                      {"seed", 2},
+                      {"n_particles", 600},
+                      {"width_over_d", 5.0},
+                      {"t_settle", 0.2},
+                      {"u_over_umf", {0.3, 0.6, 1.25}},
+                      {"throughput_gas_steps", 2}});
+  const json& r = s["results"];
+  EXPECT_NEAR(d(r, "u_mf_observed") / d(r, "u_mf_predicted"), 1.0, 0.05);
+  EXPECT_GT(d(r, "u_mf_predicted"), d(r, "u_mf_catalogue_uniform"));
+  EXPECT_NEAR(d(r, "bed_solids_fraction_average"), d(r, "bed_solids_fraction_interior_cells"), 0.02);
+}
+
 TEST(CfdDemBeds, BinaryBedFluidisedCarriesTheWeight) {
   const json s = run({{"scene", "cfd_dem_binary_bed"},
                       {"n_particles", 300},

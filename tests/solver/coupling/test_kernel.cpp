@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <random>
+#include <utility>
 
 #include "ktgf/solver/coupling/kernel.hpp"
 
@@ -168,6 +169,41 @@ TEST(Kernel, TensorProductGrid2D) {
   double vt = 0;
   for (int f = 0; f < g.nodes(loc); ++f) vt += g.volume(loc, f);
   EXPECT_NEAR(vt, 0.08 * 0.2 * 0.005, 1e-16);
+}
+
+// The in-place builder (tensor_into / stencil_into, used by the couplings' per-step stencils) into
+// a stencil left dirty by a previous, wider one: the points and weights are exactly the tensor
+// product of the per-axis stencils w_x(p) * w_y(q), flat index p * n_y + q, node i_x + nx_nodes i_y
+// (written out here from stencil1), so nothing of the old content survives.
+TEST(Kernel, InPlaceTensorProductOverwritesADirtyStencil) {
+  Grid<2> g;
+  g.axis[0] = Axis{0.0, 0.01, 8, false};
+  g.axis[1] = Axis{0.0, 0.02, 10, false};
+  const Grid<2>::Loc loc{Location::face, Location::cell};
+  Stencil<2> s;
+  stencil_into<2>(s, Kernel::parse("hat", 3), g, loc, {0.041, 0.093});
+  ASSERT_EQ(s.n, 36);
+  for (const auto& [x, y] : {std::pair{0.037, 0.111}, std::pair{0.0001, 0.1999}, std::pair{0.08, 0.0}}) {
+    const Kernel k = Kernel::parse("hat", 1);
+    stencil_into<2>(s, k, g, loc, {x, y});
+    const Stencil1 sx = stencil1(k, g.axis[0], Location::face, x), sy = stencil1(k, g.axis[1], Location::cell, y);
+    ASSERT_EQ(s.n, sx.n * sy.n);
+    double sum = 0;
+    for (int p = 0; p < sx.n; ++p)
+      for (int q = 0; q < sy.n; ++q) {
+        const auto f = std::size_t(p * sy.n + q);
+        EXPECT_EQ(s.idx[f], sx.idx[std::size_t(p)] + 9 * sy.idx[std::size_t(q)]) << x << " " << y;
+        EXPECT_EQ(s.w[f], sx.w[std::size_t(p)] * sy.w[std::size_t(q)]) << x << " " << y;  // bit-identical
+        sum += s.w[f];
+      }
+    EXPECT_NEAR(sum, 1.0, 1e-15);
+    const Stencil<2> fresh = stencil<2>(k, g, loc, std::array<double, 2>{x, y});
+    ASSERT_EQ(fresh.n, s.n);
+    for (int q = 0; q < s.n; ++q) {
+      EXPECT_EQ(fresh.idx[std::size_t(q)], s.idx[std::size_t(q)]);
+      EXPECT_EQ(fresh.w[std::size_t(q)], s.w[std::size_t(q)]);
+    }
+  }
 }
 
 TEST(Kernel, BadKernelNamesTheKey) {

@@ -140,8 +140,9 @@ class CfdDem {
     y_p.resize(n);
     work_.resize(n);
     for (std::size_t i = 0; i < n; ++i) {
-      st_cell_[i] = stencil<1, D>(opt_.voidage(), grid_, GasColumn::cells_loc, p, i);
-      st_face_[i] = stencil<1, D>(opt_.kernel, grid_, GasColumn::faces_loc, p, i);
+      const std::array<double, 1> y{p.x[std::size_t(up)][i]};
+      stencil_into<1>(st_cell_[i], opt_.voidage(), grid_, GasColumn::cells_loc, y);
+      stencil_into<1>(st_face_[i], opt_.kernel, grid_, GasColumn::faces_loc, y);
       vol[i] = dem::Particles<D>::measure(p.r[i]);
     }
     // 1. deposition

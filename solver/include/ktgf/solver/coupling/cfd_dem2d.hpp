@@ -127,10 +127,18 @@ class CfdDem2D {
     sxf_.resize(n);
     syf_.resize(n);
     for (auto* v : {&vol, &phi_p, &c_p, &ugx_p, &ugy_p, &dpx_p, &dpy_p, &work_, &work2_, &y_p_}) v->resize(n);
+    // the three 2D stencils of a particle from its four 1D ones (x and y at cells and at faces),
+    // built in place in the kept vectors (no per-step temporaries or copies)
+    const Axis& gx = grid_.axis[0];
+    const Axis& gy = grid_.axis[1];
     for (std::size_t i = 0; i < n; ++i) {
-      sc_[i] = stencil<2, 3>(opt_.kernel, grid_, GasGrid2D::cells_loc, p, i);
-      sxf_[i] = stencil<2, 3>(opt_.kernel, grid_, GasGrid2D::xfaces_loc, p, i);
-      syf_[i] = stencil<2, 3>(opt_.kernel, grid_, GasGrid2D::yfaces_loc, p, i);
+      const Stencil1 xc = stencil1(opt_.kernel, gx, Location::cell, p.x[ax][i]);
+      const Stencil1 xf = stencil1(opt_.kernel, gx, Location::face, p.x[ax][i]);
+      const Stencil1 yc = stencil1(opt_.kernel, gy, Location::cell, p.x[ay][i]);
+      const Stencil1 yf = stencil1(opt_.kernel, gy, Location::face, p.x[ay][i]);
+      tensor_into<2>(sc_[i], {&xc, &yc}, grid_, GasGrid2D::cells_loc);
+      tensor_into<2>(sxf_[i], {&xf, &yc}, grid_, GasGrid2D::xfaces_loc);
+      tensor_into<2>(syf_[i], {&xc, &yf}, grid_, GasGrid2D::yfaces_loc);
       vol[i] = dem::Particles<3>::measure(p.r[i]);
     }
     // 1. deposition: solids fraction and the Sauter mean diameter

@@ -173,27 +173,52 @@ struct Stencil {
   }
 };
 
+/// Tensor product of per-axis stencils a[g] (axis g of `grid` at location loc[g]) written into s
+/// in place (no temporaries: s is overwritten, entries beyond s.n are left as they were). Order:
+/// the points of axis 0 outermost, each later axis expanding every earlier point (flat index
+/// p * n_g + q), weights w_0 * w_1 * ... multiplied in axis order.
 template <int G>
-Stencil<G> stencil(const Kernel& k, const Grid<G>& grid, const typename Grid<G>::Loc& loc,
-                   const std::array<double, G>& x) noexcept {
-  Stencil<G> s;
+void tensor_into(Stencil<G>& s, const std::array<const Stencil1*, G>& a, const Grid<G>& grid,
+                 const typename Grid<G>::Loc& loc) noexcept {
   s.n = 1;
   s.w[0] = 1.0;
   s.idx[0] = 0;
   int stride = 1;
   for (int g = 0; g < G; ++g) {
-    const auto& a = grid.axis[std::size_t(g)];
-    const Stencil1 s1 = stencil1(k, a, loc[std::size_t(g)], x[std::size_t(g)]);
-    Stencil<G> t;
-    for (int p = 0; p < s.n; ++p)
-      for (int q = 0; q < s1.n; ++q) {
-        t.idx[std::size_t(t.n)] = s.idx[std::size_t(p)] + stride * s1.idx[std::size_t(q)];
-        t.w[std::size_t(t.n)] = s.w[std::size_t(p)] * s1.w[std::size_t(q)];
-        ++t.n;
+    const Stencil1& s1 = *a[std::size_t(g)];
+    const int m = s1.n;
+    // expand from the back so that point p is read before its slots p * m + q are written
+    for (int p = s.n - 1; p >= 0; --p) {
+      const int ip = s.idx[std::size_t(p)];
+      const double wp = s.w[std::size_t(p)];
+      for (int q = m - 1; q >= 0; --q) {
+        s.idx[std::size_t(p * m + q)] = ip + stride * s1.idx[std::size_t(q)];
+        s.w[std::size_t(p * m + q)] = wp * s1.w[std::size_t(q)];
       }
-    s = t;
-    stride *= a.nodes(loc[std::size_t(g)]);
+    }
+    s.n *= m;
+    stride *= grid.axis[std::size_t(g)].nodes(loc[std::size_t(g)]);
   }
+}
+
+/// Stencil of position x written into s in place (see tensor_into).
+template <int G>
+void stencil_into(Stencil<G>& s, const Kernel& k, const Grid<G>& grid, const typename Grid<G>::Loc& loc,
+                  const std::array<double, G>& x) noexcept {
+  std::array<Stencil1, G> s1;
+  std::array<const Stencil1*, G> a{};
+  for (int g = 0; g < G; ++g) {
+    s1[std::size_t(g)] = stencil1(k, grid.axis[std::size_t(g)], loc[std::size_t(g)], x[std::size_t(g)]);
+    a[std::size_t(g)] = &s1[std::size_t(g)];
+  }
+  tensor_into<G>(s, a, grid, loc);
+}
+
+template <int G>
+Stencil<G> stencil(const Kernel& k, const Grid<G>& grid, const typename Grid<G>::Loc& loc,
+                   const std::array<double, G>& x) noexcept {
+  Stencil<G> s;
+  stencil_into<G>(s, k, grid, loc, x);
   return s;
 }
 
