@@ -19,12 +19,20 @@
 // non-finite at t = 1.75 s (plain convection; 1.62 s with dt_max = 2e-4), and with
 // solids_convection = flux the full one at 0.85 s; at 0.2 both forms complete the quick and full beds.
 //
+// The time-mean mixture momentum budget (tfm::MomentumBudget2D over the statistics window, each
+// term relative to the weight) is reported as results.momentum_budget_over_weight: it is how the
+// former +8-9 % of dp over the weight was traced (issue 5/7; 30 x 200, 1-4 s): -6.9 % from the
+// viscous stresses' pseudo-mass (implicit diagonal, explicit neighbours; fixed in grid2d_momentum.cpp
+// by the lag correction) and +2.2 % of non-conservation of the plain solids convection (the flux
+// form, solids_convection = flux, now the default, leaves 0.02 %).
+//
 // Checks:
 //  * mean pressure drop vs the weight per area of the material between the two probe rows
 //    (mixture weight: buoyant solids + the gas column). Over a time mean the accelerations average
-//    out and the solids walls are free-slip (no wall shear carries weight); what is left is the gas
-//    wall shear (no-slip), the statistical error of the mean, and the known +8-9 % bias of the
-//    non-conservative momentum form (see the check's justification): tol_dp = 10 %.
+//    out and the solids walls are free-slip (no wall shear carries weight), and the bottom row is
+//    not frictional (solids stress at the taps measured 0.02 % of the weight); what is left is the
+//    gas wall shear (no-slip, < 0.01 %), the statistical error of the mean and the budget's
+//    residuals (see the check's justification): tol_dp = 2 %.
 //  * solids mass drift: conservative fluxes, solids walls at the bottom and top: round-off.
 //  * alpha_s bounded in [0, alpha_max] (within `tol_alpha_bound` = 1e-4: measured undershoot -5e-5).
 //  * bed expansion H/H0 in the range of bubbling-bed simulations and experiments of Geldart B
@@ -169,6 +177,8 @@ bool run_tfm_bubbling_bed(Context& ctx, json& results, json& checks) {
   const double t0 = now_s();
   const std::clock_t cpu0 = std::clock();
   bool complete = true;
+  tfm::MomentumBudget2D budget0{};
+  double t_budget0 = -1;
   for (int k = 1; g.time() < t_end - 1e-12; ++k) {
     g.run_until(std::min(t_end, every * k));
     const auto d = g.diagnostics();
@@ -184,6 +194,7 @@ bool run_tfm_bubbling_bed(Context& ctx, json& results, json& checks) {
       throw Error(fmt::format("tfm_bubbling_bed: the solution became non-finite at t = {:.4g} s (reduce cfl or dt_max)",
                               g.time()));
     if (g.time() >= t_stats - 1e-12) {
+      if (t_budget0 < 0) budget0 = g.momentum_budget_integral(), t_budget0 = g.time();
       // cell-centred solids velocity (mean of the cell's two faces per direction)
       for (int j = 0; j < ny; ++j)
         for (int i = 0; i < nx; ++i) {
@@ -245,16 +256,40 @@ bool run_tfm_bubbling_bed(Context& ctx, json& results, json& checks) {
   results["min_alpha_s"] = amin;
   results["max_alpha_s"] = amax;
   results["max_projection_residual"] = max_div;
+  {
+    // time-mean mixture vertical momentum budget over the statistics window (MomentumBudget2D),
+    // each term over the width, relative to the mean weight between the taps (> 0 upward)
+    const tfm::MomentumBudget2D& b1 = g.momentum_budget_integral();
+    const double T = g.time() - t_budget0, scale = sw.mean * s.width * T;
+    json& mb = results["momentum_budget_over_weight"];
+    mb["gas_pressure"] = (b1.gas_pressure - budget0.gas_pressure) / scale;
+    mb["weight"] = (b1.weight - budget0.weight) / scale;
+    mb["solids_pressure"] = (b1.solids_pressure - budget0.solids_pressure) / scale;
+    mb["convection_gas"] = (b1.convection_gas - budget0.convection_gas) / scale;
+    mb["convection_solids"] = (b1.convection_solids - budget0.convection_solids) / scale;
+    mb["viscous_gas"] = (b1.viscous_gas - budget0.viscous_gas) / scale;
+    mb["viscous_solids"] = (b1.viscous_solids - budget0.viscous_solids) / scale;
+    mb["viscous_solids_bottom"] = (b1.viscous_solids_bottom - budget0.viscous_solids_bottom) / scale;
+    mb["viscous_solids_top"] = (b1.viscous_solids_top - budget0.viscous_solids_top) / scale;
+    mb["inertia"] = (b1.inertia - budget0.inertia) / scale;
+    mb["correction"] = (b1.correction - budget0.correction) / scale;
+    mb["momentum_rate"] = (b1.momentum - budget0.momentum) / scale;
+    mb["definitions"] = "time integrals of the terms of tfm::MomentumBudget2D (grid2d.hpp) over the statistics "
+                        "window / (T x width x mean weight per area); forces > 0 upward; inertia = sum of the terms";
+  }
 
   checks.push_back(check("time-mean pressure drop (bottom to top row) vs weight per area", sdp.mean, sw.mean,
                          cfg.at("tol_dp").get<double>(),
                          fmt::format("momentum balance of the column over a time mean: accelerations average out, "
-                                     "solids walls free-slip; left are the gas wall shear, the error of the mean "
-                                     "({:.2g} % of the weight from batch means) and a KNOWN BIAS: the momentum "
-                                     "equations are in non-conservative form (alpha rho Du/Dt, first-order upwind), "
-                                     "which does not conserve mixture momentum discretely; measured +8 % (12 x 40, "
-                                     "1.5 s) and +9 % (30 x 200) above the weight, as the 1D column's +2-5 %. The "
-                                     "tolerance admits this bias until a conservative form replaces it",
+                                     "solids walls free-slip, no solids stress at the taps; left are the gas wall "
+                                     "shear (< 0.01 %), the error of the mean ({:.2g} % of the weight from batch "
+                                     "means) and the residuals of the discrete budget (results."
+                                     "momentum_budget_over_weight: the one-step lag of the mass fluxes in the flux "
+                                     "convection, the viscous lag correction's second difference; 0.2-0.3 % "
+                                     "measured). Measured with the default flux convection: -0.2 +- 0.5 % (30 x 200, "
+                                     "statistics 1-4 s), -0.6 +- 0.5 % (quick 12 x 40, 0.5-1.5 s); before the viscous "
+                                     "lag correction and with the plain convection +8.8 % and +8.3 %. 2 % = about two "
+                                     "batch-means sigmas of the quick window plus the residuals",
                                      100 * sdp.uncertainty() / sw.mean)));
   checks.push_back(check("solids mass drift (max over the run, relative)", worst_drift, 0.0,
                          cfg.at("tol_mass").get<double>(),
@@ -309,14 +344,14 @@ SceneKind tfm_bubbling_bed_scene() {
   d["theta"] = "algebraic";
   d["scheme"] = "backward_euler";
   d["pressure_solver"] = "mg";
-  // "flux" (grid2d.cpp): dp +4.0 % over the weight on the 30 x 200 bed (plain +9.5 %), but it went
-  // non-finite at t = 0.85 s in tfm_bubbling_bed_dem_match (1 mm, 1.2 m/s): not the default yet
-  d["solids_convection"] = "plain";
+  // "flux" (grid2d_momentum.cpp): conservative (the momentum budget's convection telescopes to
+  // 0.02 % of the weight); "plain" alpha_s u.grad u leaves +2.2 % (30 x 200) of non-conservation
+  d["solids_convection"] = "flux";
   d["t_end"] = 6.0;
   d["t_start_stats"] = 1.5;
   d["sample_dt"] = 1e-3;
   d["probe_heights"] = {0.1, 0.2, 0.3, 0.4};
-  d["tol_dp"] = 0.10;
+  d["tol_dp"] = 0.02;
   d["tol_mass"] = 1e-12;
   d["tol_alpha_bound"] = 1e-4;
   d["expansion_min"] = 1.0;

@@ -23,7 +23,7 @@ const std::vector<QuickScene>& tfm_scene_list() {
       // 2D bubbling bed: quick = a 12 x 40 bed of half the size for 1.5 s (~ 1.5 s CPU); --full = the 30 x 200, 6 s
       {"tfm_bubbling_bed.json",
        {"nx=12", "ny=40", "width=0.075", "height=0.5", "bed_height=0.25", "t_end=1.5", "t_start_stats=0.5",
-        "tol_dp=0.1"},  // same tolerance as the full scene (measured +8 %)
+        "tol_dp=0.02"},  // same tolerance as the full scene (measured -0.6 +- 0.5 %; before the fixes +8.3 %)
        {}},
   };
   return s;

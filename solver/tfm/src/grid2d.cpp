@@ -31,8 +31,6 @@ Grid2D::Grid2D(Grid2DSetup setup) : s_(std::move(setup)) {
   vs_ = vg_;
   pa_.resize(s_.nx, s_.ny);
   ca_.resize(s_.nx, s_.ny);
-  if (s_.periodic_x && s_.solids_flux_convection)
-    throw std::invalid_argument("two-fluid 2D: periodic_x is not implemented with solids_flux_convection");
   pa_.periodic_x = ca_.periodic_x = ta_.periodic_x = s_.periodic_x;
 }
 
@@ -63,6 +61,7 @@ void Grid2D::initialise(const std::vector<double>& alpha_s, double theta) {
   steps_ = 0;
   have_prev_ = false;
   dt_prev_ = 0;
+  budget_ = budget_int_ = MomentumBudget2D{};
 }
 
 void Grid2D::initialise(const std::vector<double>& alpha_s, const std::vector<double>& theta,

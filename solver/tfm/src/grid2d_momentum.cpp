@@ -42,7 +42,7 @@ void Grid2D::momentum_step(double dt) {
   // Face arrays (x-faces then y-faces): predictors, sensitivities, fractions.
   const std::size_t nxf = ug_.size(), nyf = vg_.size();
   // scratch buffers kept between steps (no allocation per step)
-  if (work_.size() < 24) work_.resize(24);
+  if (work_.size() < 48) work_.resize(48);
   int next_buf = 0;
   auto buf = [&](std::size_t n) -> std::vector<double>& {
     auto& v = work_[std::size_t(next_buf++)];
@@ -53,26 +53,60 @@ void Grid2D::momentum_step(double dt) {
        &cfx = buf(nxf);
   auto &ugy = buf(nyf), &usy = buf(nyf), &cgy = buf(nyf), &csy = buf(nyf), &agy = buf(nyf), &asy = buf(nyf),
        &cfy = buf(nyf);
-  // Solids convection is upwind in the continuity's solids volume fluxes q = alpha_s' u_s (TVD
-  // donor fractions, previous velocities): a face's control volume gains the momentum of the
-  // upstream face with that face's own flux along the face normal, and with the mean of the two
-  // crossing fluxes on its sides. It is the non-conservative form derived from the conservative one
-  // by subtracting continuity; a face whose donor cell is empty carries q = 0, so the ghost velocity
-  // of the empty faces above a bed surface no longer pushes on the surface (the plain alpha u.grad u
-  // form did; in the 1D column that was +10-15 % on the packed-bed pressure drop and +1.5-4 % on the
-  // fluidised one, see column.cpp).
-  // Measured on tfm_bubbling_bed (30 x 200, 2 s): time-mean dp +4.0 % over the weight (plain form
-  // +9.5 %). Open: with it, TfmGrid2DTheta.UniformThetaStaysUniform* drift to 7e-6 (plain: < 1e-9),
-  // and the 1 mm bed of tfm_bubbling_bed_dem_match went non-finite at t = 0.85 s with it: a switch
-  // (solids_flux_convection), off by default (scene key solids_convection = flux).
+  // Solids convection (solids_flux_convection) is upwind in the continuity's solids volume fluxes
+  // q = alpha_s' u_s (TVD donor fractions, previous velocities): the control volume of a face spans
+  // the half cells on both sides, and its boundary fluxes are the means of the cell fluxes there
+  // (along the normal: the mean of the face's own q and the upstream face's q, at the cell centre
+  // between them; across: the mean of the two crossing faces' q), so the control volumes' mass
+  // balances are the half sums of the cells' continuity. Momentum enters with the inflow, from the
+  // upstream face: rho_s sum_in Q (u_f - u_up) / d, the non-conservative form derived from the
+  // conservative one by subtracting that continuity, so the sum over the domain telescopes (up to the
+  // one-step lag of the fluxes). A face whose donor cells are empty carries Q = 0: the ghost velocity
+  // of the empty faces above a bed surface does not push on it (the plain alpha u.grad u did, as in
+  // the 1D column, column.cpp). Measured with MomentumBudget2D on tfm_bubbling_bed (time mean over
+  // 1-3 s): inertia - convection - d(momentum)/dt = +0.02 % of the weight at 15 x 100 (plain form:
+  // +2.7 %; the 1D column's "own upstream flux" along the normal, as first written here: +0.6 %).
+  // periodic_x: the fluxes and stencils wrap.
   const bool flux_conv = s_.convection && s_.solids_flux_convection;
   auto &qx = buf(nxf), &qy = buf(nyf);
+  const bool lag2 = flux_conv && have_prev_ && us_m1_.size() == nxf && vs_m1_.size() == nyf;
+  auto &ones_x = buf(nxf), &ones_y = buf(nyf), &ug_n = buf(nxf), &us_n = buf(nxf), &vg_n = buf(nyf), &vs_n = buf(nyf);
+  std::fill(ones_x.begin(), ones_x.end(), 1.0);
+  std::fill(ones_y.begin(), ones_y.end(), 1.0);
+  ug_n = ug_, us_n = us_, vg_n = vg_, vs_n = vs_;
+  // Viscous stresses: div(mu grad u) with the face's own coefficient implicit and the neighbours
+  // explicit (stable for any mu). Alone, that is not conservative: a pair of faces exchanges
+  // mu (u_n^n - u_f^{n+1}) and mu (u_f^n - u_n^{n+1}), which sum to -mu (du_f + du_n), so over the
+  // domain the viscous force is -sum D (u^{n+1} - u^n) (D = the sum of the neighbour coefficients):
+  // a pseudo-mass D dt per face, up to mu dt / (rho_s alpha_s d^2) ~ 1-2 of the real mass with the
+  // frictional viscosity (mu_max 100 Pa s). Where dense solids decelerate (landing, mu growing) it
+  // pulls the bed down: measured -6.9 % of the weight in the time-mean momentum budget of the
+  // 30 x 200 bubbling bed (-3.3 % at 15 x 100, -1.3 % at 15 x 100 with half the step: first order in
+  // dt, and it grows with refinement at the fixed dt_max). The correction + D (u^n - u^{n-1}) (own
+  // face, previous step) makes the pair's sum a second difference in time, -mu (d2u_f + d2u_n), which
+  // telescopes: +0.2 % of the weight at 15 x 100. It is stable for any D (the two roots of
+  // (a + D) z^2 - (a + 2D - lambda) z + D = 0, a = rho alpha / dt, lambda in [0, 2D], lie in the unit
+  // disc) and vanishes at a steady state; the first step of a run goes without it. With D >> a the
+  // roots of the checkerboard mode (lambda = 2D) approach the unit circle (|z|^2 = D / (a + D)), so
+  // the correction leans on the damping of the implicit flux convection: with the plain (explicit)
+  // convection the small bubbling box of test_grid2d_momentum.cpp went non-finite at 1.09 s. It is
+  // therefore on with solids_flux_convection only; the plain form keeps the uncorrected viscous lag.
+  // the lagged-neighbour viscous correction: + (sum of the neighbour coefficients) (u^n - u^{n-1})
+  auto lagc = [&](double nb, const std::vector<double>& u, const std::vector<double>& um1, std::size_t F) {
+    return lag2 ? nb * (u[F] - um1[F]) : 0.0;
+  };
+  // per y-face parts of the momentum budget (MomentumBudget2D): old-level inertia, and the
+  // convection / viscous terms as (explicit part) - (implicit coefficient) x v_new
+  auto &bo_g = buf(nyf), &bo_s = buf(nyf), &bc_g = buf(nyf), &bc_sd = buf(nyf), &bc_sb = buf(nyf), &bv_gd = buf(nyf),
+       &bv_gb = buf(nyf), &bv_sd = buf(nyf), &bv_sb = buf(nyf);
   if (flux_conv) {
-    for (int j = 0; j < ny; ++j)
-      for (int i = 1; i < nx; ++i) {
-        auto line = [&](int k) { return A(k, j); };
-        qx[xf(i, j)] = std::max(tvd(line, nx, i - 1, us_[xf(i, j)] > 0), 0.0) * us_[xf(i, j)];
+    for (int j = 0; j < ny; ++j) {
+      for (int i = i_first; i < nx; ++i) {
+        auto line = [&](int k) { return A(wc(k), j); };
+        qx[xf(i, j)] = std::max(tvd(line, nx, i - 1, us_[xf(i, j)] > 0, per), 0.0) * us_[xf(i, j)];
       }
+      if (per) qx[xf(nx, j)] = qx[xf(0, j)];  // the east copy of the periodic face
+    }
     for (int j = 1; j < ny; ++j)
       for (int i = 0; i < nx; ++i) {
         auto line = [&](int k) { return A(i, k); };
@@ -128,10 +162,10 @@ void Grid2D::momentum_step(double dt) {
         // implicit in u_f (inflow weights on the diagonal), explicit in the upstream velocities
         double w = 0, wu = 0;
         auto in = [&](double q, double d, double u_up) { const double c = std::max(q, 0.0) / d; w += c, wu += c * u_up; };
-        in(qx[xf(i - 1, j)], dx_, us_[xf(i - 1, j)]);
-        in(-qx[xf(i + 1, j)], dx_, us_[xf(i + 1, j)]);
-        if (j > 0) in(0.5 * (qy[yf(i - 1, j)] + qy[yf(i, j)]), dy_, us_[xf(i, j - 1)]);
-        if (j + 1 < ny) in(-0.5 * (qy[yf(i - 1, j + 1)] + qy[yf(i, j + 1)]), dy_, us_[xf(i, j + 1)]);
+        in(0.5 * (qx[xfw(i - 1, j)] + qx[F]), dx_, us_[xfw(i - 1, j)]);
+        in(-0.5 * (qx[xf(i + 1, j)] + qx[F]), dx_, us_[xf(i + 1, j)]);
+        if (j > 0) in(0.5 * (qy[yf(wc(i - 1), j)] + qy[yf(i, j)]), dy_, us_[xf(i, j - 1)]);
+        if (j + 1 < ny) in(-0.5 * (qy[yf(wc(i - 1), j + 1)] + qy[yf(i, j + 1)]), dy_, us_[xf(i, j + 1)]);
         a_s += rs * w;
         b_s += rs * wu;
       }
@@ -153,12 +187,20 @@ void Grid2D::momentum_step(double dt) {
         const double mg = s_.mu_g * ag;
         double dg = 0, ds = 0;
         b_g += lap(ug_, mg, mg, mg, mg, dg);
+        {
+          double dummy = 0;
+          b_g += lagc(lap(ones_x, mg, mg, mg, mg, dummy), ug_, ug_m1_, F);
+        }
         auto corner = [&](int jj) {
           if (jj < 0 || jj >= ny) return 0.0;
           return 0.25 * (mus_[cell(wc(i - 1), jj)] + mus_[cell(i, jj)] +
                          mus_[cell(wc(i - 1), std::clamp(jj + 1, 0, ny - 1))] + mus_[cell(i, std::clamp(jj + 1, 0, ny - 1))]);
         };
         b_s += lap(us_, mus_[cl], mus_[cr], corner(j - 1), corner(j), ds);
+        {
+          double dummy = 0;
+          b_s += lagc(lap(ones_x, mus_[cl], mus_[cr], corner(j - 1), corner(j), dummy), us_, us_m1_, F);
+        }
         if (mwalls && (j == 0 || j + 1 == ny)) {
           // the moving wall half a cell away: flux f mu (U_w - u) / dy, f = 2 no-slip, 0 free slip
           const double uw = j == 0 ? s_.u_wall_bottom : s_.u_wall_top;
@@ -194,6 +236,8 @@ void Grid2D::momentum_step(double dt) {
       double a_g = rg * ag * c0 + beta, a_s = rs * as * c0 + beta;
       double b_g = rg * ag * (told(vg_, vg_prev_, F) - s_.g);
       double b_s = rs * as * (told(vs_, vs_prev_, F) - s_.g) - (top ? 0.0 : (P_[ct] - P_[cb]) / dy_);
+      bo_g[F] = rg * ag * told(vg_, vg_prev_, F);
+      bo_s[F] = rs * as * told(vs_, vs_prev_, F);
       if (have_src) {
         if (!sr.gas_y.empty()) b_g += sr.gas_y[F];
         if (!sr.solids_y.empty() && !top) b_s += sr.solids_y[F];
@@ -211,19 +255,25 @@ void Grid2D::momentum_step(double dt) {
         return vf * dvdy + uf * dvdx;
       };
       if (s_.convection) {
-        b_g -= rg * ag * conv(ug_, vg_);
-        if (!top && !flux_conv) b_s -= rs * as * conv(us_, vs_);
+        bc_g[F] = -rg * ag * conv(ug_, vg_);
+        b_g += bc_g[F];
+        if (!top && !flux_conv) {
+          bc_sb[F] = -rs * as * conv(us_, vs_);
+          b_s += bc_sb[F];
+        }
       }
       if (flux_conv && !top) {
         {
           double w = 0, wu = 0;
           auto in = [&](double q, double d, double u_up) { const double c = std::max(q, 0.0) / d; w += c, wu += c * u_up; };
-          in(qy[yf(i, j - 1)], dy_, vs_[yf(i, j - 1)]);
-          in(-qy[yf(i, j + 1)], dy_, vs_[yf(i, j + 1)]);
-          if (i > 0) in(0.5 * (qx[xf(i, j - 1)] + qx[xf(i, j)]), dx_, vs_[yf(i - 1, j)]);
-          if (i + 1 < nx) in(-0.5 * (qx[xf(i + 1, j - 1)] + qx[xf(i + 1, j)]), dx_, vs_[yf(i + 1, j)]);
+          in(0.5 * (qy[yf(i, j - 1)] + qy[F]), dy_, vs_[yf(i, j - 1)]);
+          in(-0.5 * (qy[yf(i, j + 1)] + qy[F]), dy_, vs_[yf(i, j + 1)]);
+          if (i > 0 || per) in(0.5 * (qx[xf(i, j - 1)] + qx[xf(i, j)]), dx_, vs_[yf(wc(i - 1), j)]);
+          if (i + 1 < nx || per) in(-0.5 * (qx[xf(i + 1, j - 1)] + qx[xf(i + 1, j)]), dx_, vs_[yf(wc(i + 1), j)]);
           a_s += rs * w;
           b_s += rs * wu;
+          bc_sd[F] = rs * w;
+          bc_sb[F] = rs * wu;
         }
       }
       if (visc) {
@@ -249,20 +299,36 @@ void Grid2D::momentum_step(double dt) {
         };
         const double mg = s_.mu_g * ag;
         double dg = 0;
-        b_g += lap(vg_, mg, mg, mg, mg, gas_wall, dg);
+        {
+          double dummy = 0;
+          bv_gb[F] = lap(vg_, mg, mg, mg, mg, gas_wall, dg) +
+                     lagc(lap(ones_y, mg, mg, mg, mg, gas_wall, dummy), vg_, vg_m1_, F);
+        }
+        b_g += bv_gb[F];
         a_g += dg;
+        bv_gd[F] = dg;
         if (!top) {
           auto corner = [&](int ii) {
             const int i0 = per ? wrap_i(ii) : std::clamp(ii, 0, nx - 1), i1 = per ? wrap_i(ii + 1) : std::clamp(ii + 1, 0, nx - 1);
             return 0.25 * (mus_[cell(i0, j - 1)] + mus_[cell(i1, j - 1)] + mus_[cell(i0, j)] + mus_[cell(i1, j)]);
           };
           double ds = 0;
-          b_s += lap(vs_, mus_[cb], mus_[ct], i > 0 || per ? corner(i - 1) : mus_[cb],
-                     i + 1 < nx || per ? corner(i) : mus_[cb], sol_wall, ds);
+          {
+            const double mw = i > 0 || per ? corner(i - 1) : mus_[cb], me = i + 1 < nx || per ? corner(i) : mus_[cb];
+            double dummy = 0;
+            bv_sb[F] = lap(vs_, mus_[cb], mus_[ct], mw, me, sol_wall, ds) +
+                       lagc(lap(ones_y, mus_[cb], mus_[ct], mw, me, sol_wall, dummy), vs_, vs_m1_, F);
+          }
+          b_s += bv_sb[F];
           a_s += ds;
+          bv_sd[F] = ds;
         }
       }
-      if (jj && !top && !per && (i == 0 || i + 1 == nx)) a_s += jj_wall_coefficient(cb, ct) / dx_;
+      if (jj && !top && !per && (i == 0 || i + 1 == nx)) {
+        const double cw = jj_wall_coefficient(cb, ct) / dx_;
+        a_s += cw;
+        bv_sd[F] += cw;
+      }
       if (top) {
         // gas outlet: solids at rest on the face (a wall for them), gas momentum alone
         const double agp = 1.0 - alpha_[cb];
@@ -431,6 +497,49 @@ void Grid2D::momentum_step(double dt) {
     for (int j = 1; j < ny; ++j)
       for (int i = 0; i < nx; ++i) fsy_[yf(i, j)] = asy[yf(i, j)] * vs_[yf(i, j)];
   }
+
+  // ---- mixture vertical momentum budget over the internal y-faces (MomentumBudget2D) -------
+  {
+    MomentumBudget2D b;
+    for (int j = 1; j < ny; ++j)
+      for (int i = 0; i < nx; ++i) {
+        const std::size_t F = yf(i, j), cb = cell(i, j - 1), ct = cell(i, j);
+        const double as = std::max(0.5 * (alpha_[cb] - dal[cb] + alpha_[ct] - dal[ct]), s_.alpha_floor), ag = 1.0 - as;
+        const double ve_g = vg_[F], ve_s = vs_[F];
+        b.gas_pressure -= (p_[ct] - p_[cb]) * dx_;
+        b.solids_pressure -= (P_[ct] - P_[cb]) * dx_;
+        b.weight -= (rg * ag + rs * as) * s_.g * V;
+        b.convection_gas += bc_g[F] * V;
+        b.convection_solids += (bc_sb[F] - bc_sd[F] * ve_s) * V;
+        b.viscous_gas += (bv_gb[F] - bv_gd[F] * ve_g) * V;
+        b.viscous_solids += (bv_sb[F] - bv_sd[F] * ve_s) * V;
+        if (s_.viscous && j == 1) b.viscous_solids_bottom += mus_[cb] * (vs_[yf(i, 0)] - ve_s) * dx_ / dy_;
+        if (s_.viscous && j + 1 == ny) b.viscous_solids_top += mus_[ct] * (vs_[yf(i, ny)] - ve_s) * dx_ / dy_;
+        b.inertia += (rg * ag * c0 * ve_g - bo_g[F] + rs * as * c0 * ve_s - bo_s[F]) * V;
+        const double an = std::max(0.5 * (alpha_[cb] + alpha_[ct]), s_.alpha_floor);
+        b.momentum += (rg * (1.0 - an) * ve_g + rs * an * ve_s) * V;
+      }
+    if (have_src && (!sr.gas_y.empty() || !sr.solids_y.empty()))
+      for (int j = 1; j < ny; ++j)
+        for (int i = 0; i < nx; ++i) {
+          const std::size_t F = yf(i, j);
+          if (!sr.gas_y.empty()) b.weight += sr.gas_y[F] * V;  // sources counted with the body force
+          if (!sr.solids_y.empty()) b.weight += sr.solids_y[F] * V;
+        }
+    b.correction = b.inertia - (b.gas_pressure + b.solids_pressure + b.weight + b.convection_gas + b.convection_solids +
+                                b.viscous_gas + b.viscous_solids);
+    budget_ = b;
+    auto& I = budget_int_;
+    I.gas_pressure += dt * b.gas_pressure, I.solids_pressure += dt * b.solids_pressure, I.weight += dt * b.weight;
+    I.convection_gas += dt * b.convection_gas, I.convection_solids += dt * b.convection_solids;
+    I.viscous_gas += dt * b.viscous_gas, I.viscous_solids += dt * b.viscous_solids;
+    I.inertia += dt * b.inertia, I.correction += dt * b.correction;
+    I.viscous_solids_bottom += dt * b.viscous_solids_bottom, I.viscous_solids_top += dt * b.viscous_solids_top;
+    I.momentum = b.momentum;
+  }
+
+  // the step's old level is the next step's n-1 (lagged-neighbour viscous correction)
+  std::swap(ug_m1_, ug_n), std::swap(us_m1_, us_n), std::swap(vg_m1_, vg_n), std::swap(vs_m1_, vs_n);
 
   // projection residual: max |dt div F| over cells (F with the fractions of the step)
   double mdiv = 0;

@@ -10,7 +10,8 @@
 //      drag beta at the cell slip (face beta = mean of its two cells).
 //   2. face predictor of both phases: inertia, explicit upwind convection (u . grad u), viscous
 //      Laplacian div(mu grad u) with its diagonal implicit and the neighbours explicit (stable for
-//      any viscosity), gravity, explicit grad P; the drag implicit by partial elimination (2x2 per
+//      any viscosity) plus, with solids_flux_convection, the lag correction D (u^n - u^{n-1}) that
+//      makes its domain sum telescope (grid2d_momentum.cpp), gravity, explicit grad P; the drag implicit by partial elimination (2x2 per
 //      face), which leaves u_g = u_g* - C_g dp/dn, u_s = u_s* - C_s dp/dn.
 //   3. projection on the mixture volume flux F = alpha_g' u_g + alpha_s' u_s (alpha' the TVD
 //      van Leer face fractions, upwind of the previous velocities): div F = 0 gives a symmetric
@@ -126,8 +127,7 @@ struct Grid2DSetup {
   double specularity = 0.5;         ///< specularity coefficient phi' of the JJ walls [1]
   double e_wall = 0.9;              ///< particle-wall restitution of the JJ walls [1]
   /// x-periodic (off: side walls): the faces i = 0 and i = nx are one face, every stencil, the TVD
-  /// fluxes, the conduction and both pressure solvers wrap around in x. Not with
-  /// solids_flux_convection.
+  /// fluxes, the conduction and both pressure solvers wrap around in x.
   bool periodic_x = false;
   /// Tangential walls at the bottom and top (off: zero normal gradient of the x-velocities there, the
   /// inlet/outlet bed). On: the x-velocities of both phases meet walls moving in x at u_wall_bottom /
@@ -144,8 +144,10 @@ struct Grid2DSetup {
   bool drag = true;
   bool viscous = true;              ///< gas and solids viscous stresses
   bool convection = true;           ///< momentum convection of both phases
-  /// Solids convection upwind in the continuity's solids fluxes (true; momentum enters a face only
-  /// with solids that move) or the plain alpha_s u.grad u (false). See grid2d.cpp.
+  /// Solids convection upwind in the continuity's solids fluxes (true; conservative: the domain sum
+  /// telescopes, and momentum enters a face only with solids that move) or the plain alpha_s u.grad u
+  /// (false; not conservative: +2.7 % of the weight in the bubbling bed's momentum budget). See
+  /// grid2d_momentum.cpp. The scene tfm_bubbling_bed defaults to the flux form.
   bool solids_flux_convection = false;
   double pressure_tol = 1e-10;      ///< PCG: relative residual of the pressure equation [1]
   PressureSolver pressure_solver = PressureSolver::multigrid;  ///< pressure + correction: MG-PCG or MIC(0)-PCG
@@ -167,6 +169,26 @@ struct Grid2DDiagnostics {
   double max_speed = 0;        ///< largest face speed: gas, and solids next to cells holding solids [m s^-1]
   int pressure_iterations = 0, correction_iterations = 0;  ///< PCG iterations of the last step
   int theta_iterations = 0;    ///< Picard passes of the last theta transport solve
+};
+
+/// Vertical momentum budget of the mixture (gas + solids) over the control volumes of the internal
+/// y-faces (j = 1..ny-1: from the centres of the bottom row to those of the top row), per unit depth
+/// [N m^-1], each term as the step discretises it, summed over the faces (force on the mixture, > 0
+/// upward). gas_pressure = -sum (p_t - p_b) dx = width x (bottom-row minus top-row mean pressure);
+/// weight = -sum (rho_g alpha_g' + rho_s alpha_s') g V (alpha_s' the face mean); solids_pressure =
+/// -sum (P_t - P_b) dx; convection and viscous the two phases' terms at the step's new velocities;
+/// inertia = sum rho alpha' D_t v V (the discrete time-derivative term of both phases); drag cancels
+/// between the phases. correction = inertia - (all the forces): what the solids-fraction correction
+/// (the implicit solids-pressure increment, at fixed mixture flux) adds; momentum = sum (rho_g alpha_g'
+/// v_g + rho_s alpha_s' v_s) V at the end of the step [kg s^-1]. viscous_solids_bottom / _top: the
+/// part of viscous_solids through the bottom / top boundary of the control volumes (the solids normal
+/// viscous stress at the bottom / top row centres, the taps); the rest is the side walls' shear.
+/// Grid2D keeps the last step's terms and their time integrals since initialise() (integral: each term
+/// times dt; momentum: the value at the end).
+struct MomentumBudget2D {
+  double gas_pressure = 0, weight = 0, solids_pressure = 0, convection_gas = 0, convection_solids = 0,
+         viscous_gas = 0, viscous_solids = 0, inertia = 0, correction = 0, momentum = 0,
+         viscous_solids_bottom = 0, viscous_solids_top = 0;
 };
 
 /// Symmetric 5-point operator on an nx x ny grid: diag[c], east[c] couples c and c+1, north[c]
@@ -228,6 +250,9 @@ class Grid2D {
   [[nodiscard]] const std::vector<double>& v_g() const { return vg_; }
   [[nodiscard]] const std::vector<double>& v_s() const { return vs_; }
   [[nodiscard]] Grid2DDiagnostics diagnostics() const;
+  /// Mixture vertical momentum budget of the last step, and its time integral since initialise().
+  [[nodiscard]] const MomentumBudget2D& momentum_budget() const { return budget_; }
+  [[nodiscard]] const MomentumBudget2D& momentum_budget_integral() const { return budget_int_; }
   /// Width-averaged pressure of cell row j [Pa].
   [[nodiscard]] double row_pressure(int j) const;
   /// Width-averaged solids fraction of row j [1].
@@ -287,6 +312,8 @@ class Grid2D {
   std::vector<std::vector<double>> twork_;  // theta scratch
   std::vector<double> tsink_, tsrc_, tkap_;  // per-cell theta coefficients
   Grid2DSources src_;
+  MomentumBudget2D budget_, budget_int_;
+  std::vector<double> ug_m1_, us_m1_, vg_m1_, vs_m1_;  // velocities at the start of the previous step
 };
 
 }  // namespace ktgf::solver::tfm

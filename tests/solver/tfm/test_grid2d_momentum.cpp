@@ -1,0 +1,119 @@
+// The 2D two-fluid bed's mixture momentum (solver/tfm/grid2d.hpp, MomentumBudget2D): a conservative
+// discretisation carries the bed weight with the gas pressure, so between the bottom and top rows
+// the time-mean pressure drop equals the weight (free-slip solids walls, no solids stress at the
+// taps). Two defects made the time-mean dp of the bubbling bed exceed the weight (issue 5/7):
+//  * the plain solids convection alpha_s u.grad u is not conservative (its sum over the domain is
+//    not a boundary flux): inertia - convection != the rate of change of the total momentum;
+//  * the viscous stresses, diagonal implicit and neighbours explicit, act as a pseudo-mass
+//    (sum mu / d^2) dt on each face: their sum over the domain, -sum D (u^{n+1} - u^n), is not a
+//    boundary flux, and where the (frictional) viscosity grows as the solids decelerate it pulls
+//    the bed down; first order in dt (halving dt halves it), growing with refinement at fixed dt.
+// These tests measure the two residuals directly (the budget's terms), and dp against the weight.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "ktgf/solver/tfm/grid2d.hpp"
+
+using namespace ktgf;
+using namespace ktgf::solver::tfm;
+
+namespace {
+
+struct Window {
+  MomentumBudget2D b;  ///< time integrals over the window
+  double T = 0, weight = 0, dp_mean = 0;
+};
+
+/// Runs the small bubbling box (0.05 m x 0.2 m, 10 x 40, d_p 0.3 mm, U = 0.3 m/s ~ 4 U_mf, bed
+/// 0.1 m at 0.55 with a seeded perturbation) and integrates the budget over [t0, t1].
+Window bubbling_box(bool flux, double t0, double t1, bool periodic = false) {
+  Grid2DSetup s;
+  s.nx = 10;
+  s.ny = 40;
+  s.width = 0.05;
+  s.height = 0.2;
+  s.u_inlet = 0.3;
+  s.solids_flux_convection = flux;
+  s.periodic_x = periodic;
+  Grid2D g(s);
+  std::vector<double> a(std::size_t(s.nx * s.ny), 0.0);
+  for (int j = 0; j < 20; ++j)
+    for (int i = 0; i < s.nx; ++i) a[g.cell(i, j)] = 0.55 - 0.01 * ((i * 7 + j * 3) % 5);
+  g.initialise(a, 1e-4);
+  g.run_until(t0);
+  const MomentumBudget2D b0 = g.momentum_budget_integral();
+  Window w;
+  int n = 0;
+  for (int k = 1; g.time() < t1 - 1e-12; ++k) {
+    g.run_until(std::min(t1, t0 + 0.002 * k));
+    w.dp_mean += g.row_pressure(0) - g.row_pressure(s.ny - 1);
+    ++n;
+  }
+  w.dp_mean /= n;
+  const MomentumBudget2D& b1 = g.momentum_budget_integral();
+  w.T = t1 - t0;
+  auto d = [&](double MomentumBudget2D::*m) { return b1.*m - b0.*m; };
+  w.b.gas_pressure = d(&MomentumBudget2D::gas_pressure);
+  w.b.weight = d(&MomentumBudget2D::weight);
+  w.b.solids_pressure = d(&MomentumBudget2D::solids_pressure);
+  w.b.convection_gas = d(&MomentumBudget2D::convection_gas);
+  w.b.convection_solids = d(&MomentumBudget2D::convection_solids);
+  w.b.viscous_gas = d(&MomentumBudget2D::viscous_gas);
+  w.b.viscous_solids = d(&MomentumBudget2D::viscous_solids);
+  w.b.inertia = d(&MomentumBudget2D::inertia);
+  w.b.correction = d(&MomentumBudget2D::correction);
+  w.b.momentum = d(&MomentumBudget2D::momentum);
+  w.weight = -w.b.weight / w.T;  // mean weight between the taps [N/m]
+  return w;
+}
+
+}  // namespace
+
+TEST(TfmGrid2DMomentum, BudgetClosesAndTheDefaultFormsConserveMixtureMomentum) {
+  const Window w = bubbling_box(true, 0.3, 1.5);
+  const double W = w.weight * w.T;
+  const MomentumBudget2D& b = w.b;
+  // the identity: inertia = forces + correction (the terms as the step discretises them)
+  EXPECT_NEAR(b.inertia, b.gas_pressure + b.weight + b.solids_pressure + b.convection_gas + b.convection_solids +
+                             b.viscous_gas + b.viscous_solids + b.correction,
+              1e-12 * W);
+  // conservative convection: inertia - convection = the change of the total momentum, up to the
+  // lag of the mass fluxes (previous step's) in the momentum (measured below)
+  const double nonconservation = (b.inertia - b.convection_gas - b.convection_solids - b.momentum) / W;
+  // free-slip side walls, solids walls at rest at the bottom and top: the viscous stresses carry
+  // nothing over the window but the bounded pseudo-momentum of the lag correction
+  const double viscous = (b.viscous_solids + b.viscous_gas) / W;
+  EXPECT_LT(std::abs(nonconservation), 5e-3) << nonconservation;
+  EXPECT_LT(std::abs(viscous), 5e-3) << viscous;
+  // no solids stress at the taps (the bottom row is not frictional here): dp = weight +
+  // the budget's residuals + the time-mean acceleration
+  EXPECT_LT(std::abs(b.solids_pressure / W), 1e-3);
+  // so the time-mean dp is the weight per area (width 0.05 m) within the error of a 1.2 s mean
+  // (a chaotic bubbling run: the mean moves with round-off between builds within its ~1 % error)
+  EXPECT_NEAR(w.dp_mean / (w.weight / 0.05), 1.0, 0.02);
+}
+
+TEST(TfmGrid2DMomentum, FluxFormRunsXPeriodicAndConserves) {
+  // the flux form with periodic_x (the fluxes and the stencils wrap): the same box without side walls
+  const Window w = bubbling_box(true, 0.3, 1.5, true);
+  const double W = w.weight * w.T;
+  const MomentumBudget2D& b = w.b;
+  const double nonconservation = (b.inertia - b.convection_gas - b.convection_solids - b.momentum) / W;
+  EXPECT_LT(std::abs(nonconservation), 5e-3) << nonconservation;
+  EXPECT_LT(std::abs((b.viscous_solids + b.viscous_gas) / W), 5e-3);
+  EXPECT_NEAR(w.dp_mean / (w.weight / 0.05), 1.0, 0.02);
+}
+
+TEST(TfmGrid2DMomentum, PlainFormWithoutTheLagCorrectionIsNotConservative) {
+  // the same box with the plain alpha_s u.grad u (and so without the viscous lag correction, which
+  // needs the flux form's damping): both residuals the flux form removes are there
+  const Window w = bubbling_box(false, 0.3, 1.5);
+  const double W = w.weight * w.T;
+  const MomentumBudget2D& b = w.b;
+  const double nonconservation = (b.inertia - b.convection_gas - b.convection_solids - b.momentum) / W;
+  const double viscous = (b.viscous_solids + b.viscous_gas) / W;
+  EXPECT_GT(std::abs(nonconservation), 1e-2) << nonconservation;
+  EXPECT_GT(std::abs(viscous), 1e-2) << viscous;
+  EXPECT_GT(w.dp_mean / w.weight * 0.05, 1.03) << w.dp_mean / (w.weight / 0.05);
+}
