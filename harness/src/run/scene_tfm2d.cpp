@@ -16,8 +16,12 @@
 // theta_unweighted_cell_mean_in_bed: 0.037 vs 0.0010 in the quick DEM-match bed). The initial bed
 // fills the cell cut by its surface by its share (inventory alpha_bed * bed_height exactly).
 // tfm_bubbling_bed_dem_match.json runs at cfl = 0.2: at 0.3 the quick DEM-match bed went
-// non-finite at t = 1.75 s (plain convection; 1.62 s with dt_max = 2e-4), and with
-// solids_convection = flux the full one at 0.85 s; at 0.2 both forms complete the quick and full beds.
+// non-finite at t = 1.75 s (plain convection; 1.62 s with dt_max = 2e-4), and with the former flux
+// form the full one at 0.85 s. With the present flux form and the viscous lag correction both beds
+// complete at 0.3 (dp / weight 0.984 quick, 0.982 full), but the full one undershoots alpha_s to
+// -2.8e-4 (tol_alpha_bound 1e-4); the plain form still fails at 1.746 s in the quick bed at 0.3
+// (counting the solids speed of near-empty faces, alpha_s < 1e-6, in the step limit does not change
+// that: same failure). Kept at 0.2.
 //
 // The time-mean mixture momentum budget (tfm::MomentumBudget2D over the statistics window, each
 // term relative to the weight) is reported as results.momentum_budget_over_weight: it is how the
