@@ -401,11 +401,13 @@ bool run_binary_bed(Context& ctx, json& results, json& checks) {
     results["floor_load_per_area"] = mb.floor();
     results["dp_plus_floor_over_weight"] = (dp + mb.floor()) / weight;
     results["momentum_balance"] = mb.out(weight);
+    double dp_std_over_weight = 0;
     {
       // where the weight the gas does not carry goes: the floor's contact load over the window
       // (fraction of gas steps with the bed on the floor, its mean while loaded) and the breathing
       // of the 1D bed (dp fluctuation, dominant frequency, batch-means uncertainty of the mean)
       const SeriesStats sdp = summarize(dp_series, 0);
+      dp_std_over_weight = sdp.std_dev / weight;
       std::size_t loaded = 0;
       double on = 0;
       for (double x : floor_series)
@@ -436,6 +438,15 @@ bool run_binary_bed(Context& ctx, json& results, json& checks) {
                            "above both species' U_mf the gas carries the whole bed (time average; the floor takes "
                            "the rest, see the momentum balance)"));
     checks.push_back(balance_check("fluidised: ", mb.closure(weight), num(cfg, "tol_balance")));
+    checks.push_back(check("fluidised: pressure-drop fluctuation std / bed weight (the 1D bed does not slug)",
+                           dp_std_over_weight, 0.0, num(cfg, "max_dp_std_over_weight"),
+                           "the 1D column stands for a homogeneous region of a bed; a bed too tall for it slugs (no "
+                           "lateral gas bypass: the voidage waves grow into plugs that land on the floor, which then "
+                           "takes the weight the gas does not carry). Measured at 2000 particles: 24 d tall (8 d "
+                           "column) dp std 0.22 W at 6.4 Hz, floor 5.6 % of W, dp -5.4 % (-6.1 % over 2.4 s); 8 d "
+                           "tall (13 d column) dp std 0.015 W, floor 1.1 %, dp -2.3 %; 300 particles 8 d tall in 5 d "
+                           "(25 per layer: number noise and light impacts) 0.04-0.11 W. The bound lies between the "
+                           "homogeneous and the slugging beds"));
     checks.push_back(exchange_check(cpl->books));
     results["throughput"] = throughput(e, gas, drag, opt, whole(cfg, "throughput_gas_steps", 1), ctx);
   });
@@ -478,7 +489,12 @@ SceneKind cfd_dem_binary_bed_scene() {
   d["light_number_fraction"] = 0.5;
   d["alpha_s_mf"] = 0.62;
   d["seed"] = 2;
-  d["width_over_d"] = 8.0;
+  // 13 d x 13 d: 2000 particles stand ~8 d tall, as the validation-quick 300 in 5 d x 5 d (the
+  // column width is the 1D model's averaging cross-section: more particles per layer, same bed).
+  // In 8 d x 8 d (24 d tall) the 1D bed slugs: dp std 0.22 W at 6.4 Hz, the bed on the floor in 64 %
+  // of the gas steps, floor 5.6 % of W, dp -5.4 % (-6.1 % over a 2.4 s hold; batch-means
+  // uncertainty 2.3 %): the missing weight is the floor's impact load, not noise or the taps.
+  d["width_over_d"] = 13.0;
   d["height_over_bed"] = 4.0;
   d["u_over_umf_heavy"] = 2.0;
   // hat over 3 cells of 1.5 d: support +-4.5 d (std 1.8 d), see the README (1D slugging)
@@ -487,6 +503,7 @@ SceneKind cfd_dem_binary_bed_scene() {
   d["t_fluidise"] = 1.2;
   d["average_fraction"] = 0.7;
   d["min_rise"] = 0.1;
+  d["max_dp_std_over_weight"] = 0.15;
   return {"cfd_dem_binary_bed",
           "two-way CFD-DEM binary-density bed (seed's light blue / heavy red) fluidised: segregation index over time",
           d, run_binary_bed};

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <string>
 
+#include "ktgf/harness/io.hpp"
 #include "ktgf/harness/run.hpp"
 
 using ktgf::harness::json;
@@ -91,4 +92,41 @@ TEST(CfdDemBeds, BinaryBedFluidisedCarriesTheWeight) {
   const json& r = s["results"];
   expect_balance(r["momentum_balance"], 0.05, 0.03, "binary bed at 1.5 U_mf,heavy");
   EXPECT_GT(d(r, "segregation_index_fluidised_mean") - d(r, "segregation_index_settled"), 0.1);
+  EXPECT_LT(d(r["pressure_drop_series"], "std_over_weight"), 0.15) << "the 8 d tall 1D bed does not slug";
+}
+
+// Where the full binary bed's missing weight went (dp -5.4 % with 2000 particles in an 8 d column):
+// a 1D bed 24 d tall slugs - the dp swings by ~0.2 W, the bed lands on the floor in most gas steps
+// and the floor's contact load is the weight the gas does not carry (dp + floor = weight within the
+// balance). Here 800 particles in a 5 d column (the same 24 d height; 0.8 s fluidised): the
+// scene's slugging guard (dp std < 0.15 W) must flag it, and the floor must carry > 3 % of W.
+// Measured: dp std 0.18 W at 5.4 Hz, floor 5.0 % of W (on the floor in 62 % of the gas steps).
+TEST(CfdDemBeds, TallBinaryBedSlugsAndTheFloorTakesTheMissingWeight) {
+  const ktgf::harness::RunOutput out = ktgf::harness::run_scene(ktgf::harness::resolve_scene(
+      {{"scene", "cfd_dem_binary_bed"},
+       {"n_particles", 800},
+       {"width_over_d", 5.0},
+       {"t_settle", 0.2},
+       {"t_fluidise", 0.8},
+       {"u_over_umf_heavy", 1.5},
+       {"throughput_gas_steps", 2}}));
+  ASSERT_TRUE(out.summary["complete"].get<bool>());
+  const json& r = out.summary["results"];
+  bool flagged = false;
+  for (const auto& c : out.summary["checks"])
+    if (c["name"].get<std::string>().find("does not slug") != std::string::npos) flagged = !c["pass"].get<bool>();
+  EXPECT_TRUE(flagged) << "dp std / W = " << r["pressure_drop_series"]["std_over_weight"];
+  const json& mb = r["momentum_balance"];
+  EXPECT_GT(d(mb, "floor_load_over_weight"), 0.03);
+  EXPECT_GT(d(r["floor_contact"], "loaded_fraction_of_gas_steps"), 0.3);
+  EXPECT_NEAR(d(mb, "momentum_balance_over_weight"), 1.0, 0.03) << "the weight is not lost: the floor has it";
+}
+
+// The full scene file keeps the validation-quick bed's height (particles per column cross-section in
+// d^2: 2000 / 13^2 = 11.8 vs 300 / 5^2 = 12): the full run differs by sample size, not by a taller
+// (slugging) 1D bed.
+TEST(CfdDemBeds, FullBinaryBedHasTheQuickBedsHeight) {
+  const json f = ktgf::harness::read_json_file(std::string(KTGF_SOURCE_DIR) + "/harness/scenes/cfd_dem_binary_bed.json");
+  const double per_area = f.at("n_particles").get<double>() / std::pow(f.at("width_over_d").get<double>(), 2);
+  EXPECT_NEAR(per_area / (300.0 / 25.0), 1.0, 0.05);
 }
