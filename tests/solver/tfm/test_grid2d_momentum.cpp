@@ -70,7 +70,7 @@ Window bubbling_box(bool flux, double t0, double t1, bool periodic = false) {
 
 }  // namespace
 
-TEST(TfmGrid2DMomentum, BudgetClosesAndTheDefaultFormsConserveMixtureMomentum) {
+TEST(TfmGrid2DMomentum, BudgetClosesAndTheFluxFormConservesMixtureMomentum) {
   const Window w = bubbling_box(true, 0.3, 1.5);
   const double W = w.weight * w.T;
   const MomentumBudget2D& b = w.b;
