@@ -107,7 +107,7 @@ const std::vector<SceneKind>& kinds() {
                                            tfm_hcs_scene(), tfm_sedimentation_scene(), tfm_packed_bed_scene(), tfm_mms_scene(),
                                            tfm_fluidization_scene(), tfm_homogeneous_shear_scene(),
                                            cfd_dem_settling_scene(), cfd_dem_packed_bed_scene(), cfd_dem_binary_bed_scene(), cfd_dem_bubbling_bed_scene(),
-                                           tfm_bubbling_bed_scene(), tfm_mms_2d_scene(), tfm_couette_scene()};
+                                           tfm_bubbling_bed_scene(), tfm_mms_2d_scene(), tfm_mms_2d_full_scene(), tfm_couette_scene()};
   return k;
 }
 

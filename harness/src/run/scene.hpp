@@ -77,6 +77,7 @@ SceneKind tfm_fluidization_scene();
 SceneKind tfm_homogeneous_shear_scene();
 SceneKind tfm_bubbling_bed_scene();
 SceneKind tfm_mms_2d_scene();
+SceneKind tfm_mms_2d_full_scene();
 SceneKind tfm_couette_scene();
 SceneKind cfd_dem_settling_scene();
 SceneKind cfd_dem_packed_bed_scene();

@@ -20,8 +20,9 @@
 // (dissipation/lun: exact power law), theta = theta0/(1 + c sqrt(theta0) t/(3 rho_s alpha_s))^2,
 // to two cooling times; observed order of backward Euler (expected 1) and BDF2 (expected 2).
 //
-// Not covered here (open): manufactured velocities (the momentum convection is first-order upwind,
-// see tfm_mms for the 1D column), wall energy fluxes.
+// Not covered here (open): wall energy fluxes. The manufactured velocities, solids fraction and
+// pressure of the full system (steady, first order) are scene tfm_mms_2d_full
+// (scene_tfm_mms2d_full.cpp, with its own open list: the unsteady order, moving/no-slip walls).
 #include <fmt/format.h>
 
 #include <cmath>

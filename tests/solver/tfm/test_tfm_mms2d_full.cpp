@@ -1,0 +1,28 @@
+// The 2D manufactured solution of the full two-fluid system (scene tfm_mms_2d_full, through
+// run_scene): every field's error (alpha_s, u_s, v_s, u_g, v_g, p, theta) falls at first order
+// with h on a small ladder, and the solids volume budget closes to round-off.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "ktgf/harness/run.hpp"
+
+using namespace ktgf;
+using harness::json;
+
+TEST(TfmMms2dFull, EveryFieldConvergesAtFirstOrder) {
+  const auto out = harness::run_scene(harness::resolve_scene({{"scene", "tfm_mms_2d_full"}, {"grid_ladder", {8, 16, 32}}}));
+  const json& s = out.summary;
+  ASSERT_TRUE(s["complete"].get<bool>());
+  for (const auto& c : s["checks"]) EXPECT_TRUE(c["pass"].get<bool>()) << c["name"] << " " << c["measured"];
+  // independent of the scene's checks: each field's error ratio between 16 and 32 cells a side
+  const auto& runs = s["results"]["runs"];
+  ASSERT_EQ(runs.size(), 3u);
+  for (const char* f : {"err_alpha_s", "err_u_s", "err_v_s", "err_u_g", "err_v_g", "err_p", "err_theta"}) {
+    const double r = runs[1][f].get<double>() / runs[2][f].get<double>();
+    EXPECT_GT(r, 1.74) << f;  // order >= 0.8
+    EXPECT_LT(r, 5.0) << f;   // not spuriously fast (order < 2.3)
+    EXPECT_LT(runs[2][f].get<double>(), 0.05) << f;
+  }
+  for (const auto& r : runs) EXPECT_LT(std::abs(r["solids_volume_budget_error"].get<double>()), 1e-10);
+}
