@@ -58,28 +58,38 @@
 // pressure condition a half-cell one-sided gradient. The checks ask >= 1 - tol_order (0.8) on the
 // finest pair (orders above 1 capped at 1). Also checked: the solids volume budget (content change =
 // integrated S_a to round-off, closed box).
-// Measured (defaults, 16 -> 32 -> 64; errors at 64: alpha_s 2.9e-3, u_s 1.7e-2, v_s 1.9e-2, u_g
-// 1.9e-2, v_g 8.2e-3, p 6.7e-5, theta 6.7e-3): orders alpha_s 1.10 / 1.05, u_s 1.08 / 1.04, v_s
-// 1.06 / 1.02, u_g 1.05 / 1.03, v_g 1.02 / 1.00, p 1.08 / 1.03, theta 1.11 / 1.05; 43 s (the 64
-// grid: 4396 steps to t = 20 s before the norms settle, 42 s; the quick 8 / 16 / 32 ladder < 1 s).
+// Measured, 16 -> 32 -> 64 (errors at 64: alpha_s, u_s, v_s, u_g, v_g, p, theta):
+//   solids_convection = flux (default; the tfm_bubbling_bed default): 2.7e-3, 1.6e-2, 1.8e-2,
+//     1.8e-2, 7.6e-3, 6.4e-5, 6.4e-3; orders 1.12 / 1.07, 1.08 / 1.04, 1.09 / 1.03, 1.05 / 1.02,
+//     1.07 / 1.02, 1.10 / 1.04, 1.13 / 1.07; 11 s (64: 879 steps to t = 4 s).
+//   solids_convection = plain: 2.9e-3, 1.7e-2, 1.9e-2, 1.9e-2, 8.2e-3, 6.7e-5, 6.7e-3; orders
+//     1.10 / 1.05, 1.08 / 1.04, 1.06 / 1.02, 1.05 / 1.03, 1.02 / 1.00, 1.08 / 1.03, 1.11 / 1.05;
+//     43 s (64: 4396 steps to t = 20 s: the lagged viscous inertia below slows the march).
+//   The quick 8 / 16 / 32 ladder: < 1 s.
 //
-// Unsteady (steady = false, period, t_end = time of comparison, dt = courant min(dx, dy) / u_ref):
-// the errors GROW with n (measured, t_end = 0.3, courant 0.4, u_ref 0.1, 8 / 16 / 32: u_s 0.43 /
-// 0.083 / 0.42, alpha_s 0.023 / 0.030 / 0.084); with viscous = false they fall (orders 0.3 / 0.7
-// for alpha_s and u_s, still pre-asymptotic).
-// Cause (a solver property, not fixed here): the face predictor's viscous Laplacian is implicit in
-// its diagonal and explicit in the neighbours (grid2d_momentum.cpp), i.e. it evaluates
-// mu lap u - D (u^{n+1} - u^n), D = 2 mu (1/dx^2 + 1/dy^2): the consistency error D dt d_t u is
-// O(dt / h^2), an added inertia factor 1 + D dt / (rho_s alpha_s) = 1.25 / 1.49 / 1.98 on 16 / 32 /
-// 64 cells here (mu_s ~ 0.04 Pa s, dt ~ h): with dt ~ h the unsteady solution does not converge
-// (a 4x smaller dt, courant 0.1, cuts the 32-cell errors 3x: alpha_s 0.027, u_s 0.14). It
-// vanishes at a steady state (u^{n+1} = u^n) and is small in the beds (dt = cfl h / u ~ 1e-4 s).
-// The steady march also slows down with n for the same reason (the lagged inertia).
+// Unsteady (steady = false, period, t_end = time of comparison, dt = courant min(dx, dy) / u_ref;
+// measured with t_end = 0.3 s, u_ref = 0.1): the errors do NOT converge with dt ~ h. Two lags of
+// the face predictor (grid2d_momentum.cpp), both implicit in the face's own velocity and explicit in
+// its neighbours, so each adds a pseudo-inertia that stays O(1) at a fixed Courant number:
+//  - viscous: mu lap u is evaluated as mu lap u^n - D (u^{n+1} - u^n), D = 2 mu (1/dx^2 + 1/dy^2):
+//    the inertia rho_s alpha_s d_t u becomes (rho_s alpha_s + D dt) d_t u, D dt / (rho_s alpha_s) =
+//    0.25 / 0.49 / 0.98 on 16 / 32 / 64 here (mu_s ~ 0.04 Pa s). Plain form, courant 0.4, 8 / 16 / 32:
+//    u_s 0.43 / 0.083 / 0.42, alpha_s 0.023 / 0.030 / 0.084 (growing); viscous = false, 16 / 32 / 64:
+//    orders 0.68 / 0.75 (alpha_s), 0.73 / 0.82 (u_s), 0.93 / 1.00 (v_s): converging. With the flux
+//    form the lag correction + D (u^n - u^{n-1}) leaves D dt^2 d_tt u (bounded at fixed dt / h).
+//  - flux convection (solids_convection = flux): rho_s sum_in Q (u_f^{n+1} - u_up^n) / d has
+//    u_up^n - u_up^{n+1} ~ -dt d_t u, i.e. it solves (1 + sigma) d_t u + u . grad u (sigma = Q dt /
+//    (alpha_s d), the solids Courant number): the waves travel at u / (1 + sigma). Flux form,
+//    viscous = false, courant 0.4, 16 / 32 / 64: alpha_s 0.016 / 0.010 / 0.012, u_s 0.30 / 0.089 /
+//    0.085, u_g 0.047 / 0.014 / 0.023 (orders -0.24 / 0.07 / -0.77 on 32 -> 64); the plain form (fully
+//    explicit convection) converges in the same test (above). Viscous on, flux, courant 0.1 (4x
+//    smaller dt): errors 2-5x smaller but the 32 -> 64 orders still 0.44 (alpha_s), -0.17 (u_g).
+// Both vanish at a steady state (u^{n+1} = u^n), which is why the steady MMS converges, and both are
+// small where sigma and D dt / (rho_s alpha_s) are small (dt = cfl h / u in the beds).
 //
-// Not covered here (open): the unsteady order of the full system (needs an implicit viscous solve,
-// or dt = o(h^2)), moving walls, no-slip and Johnson-Jackson walls, the inlet, BDF2,
-// solids_flux_convection (its momentum form differs from a u_s . grad u_s by u_s S_a when S_a != 0,
-// so the sources would need that term), x-periodic boundaries, frictional viscosity.
+// Not covered here (open): the unsteady order of the full system (needs the lags above removed:
+// implicit neighbours, or sigma -> 0), moving walls, no-slip and Johnson-Jackson walls, the inlet,
+// BDF2, x-periodic boundaries, frictional viscosity.
 #include <fmt/format.h>
 
 #include <array>
@@ -352,6 +362,10 @@ tfm::Grid2DSetup setup_full(const json& cfg) {
   s.closures.exchange = tfm::select<tfm::ExchangeModel>("fluctuation_exchange", c.at("fluctuation_exchange").get<std::string>());
   s.closures.friction_viscosity = tfm::None{};
   s.convection = cfg.at("convection").get<bool>();
+  if (const auto sc = cfg.at("solids_convection").get<std::string>(); sc == "flux") s.solids_flux_convection = true;
+  else if (sc != "plain")
+    throw Error(fmt::format("solids_convection: '{}' is not one of plain (alpha_s u.grad u), flux (upwind in the "
+                            "solids fluxes)", sc));
   s.viscous = cfg.at("viscous").get<bool>();
   s.drag = cfg.at("drag").get<bool>();
   s.theta_mode = tfm::ThetaMode::transport;
@@ -597,6 +611,7 @@ SceneKind tfm_mms_2d_full_scene() {
   d["steady_interval"] = 0.5;
   d["steady_tol"] = 2e-3;
   d["steady"] = true;
+  d["solids_convection"] = "flux";
   d["convection"] = true;
   d["viscous"] = true;
   d["drag"] = true;

@@ -1,17 +1,22 @@
-// The 2D manufactured solution of the full two-fluid system (scene tfm_mms_2d_full, through
-// run_scene): every field's error (alpha_s, u_s, v_s, u_g, v_g, p, theta) falls at first order
-// with h on a small ladder, and the solids volume budget closes to round-off.
+// The 2D manufactured solution of the full two-fluid system (scene tfm_mms_2d_full, steady, through
+// run_scene): every field's error (alpha_s, u_s, v_s, u_g, v_g, p, theta) falls at first order with
+// h on a small ladder, with both solids convection forms, and the solids volume budget closes to
+// round-off.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
 
 #include "ktgf/harness/run.hpp"
 
 using namespace ktgf;
 using harness::json;
 
-TEST(TfmMms2dFull, EveryFieldConvergesAtFirstOrder) {
-  const auto out = harness::run_scene(harness::resolve_scene({{"scene", "tfm_mms_2d_full"}, {"grid_ladder", {8, 16, 32}}}));
+namespace {
+
+void expect_first_order(const std::string& solids_convection) {
+  const auto out = harness::run_scene(harness::resolve_scene(
+      {{"scene", "tfm_mms_2d_full"}, {"grid_ladder", {8, 16, 32}}, {"solids_convection", solids_convection}}));
   const json& s = out.summary;
   ASSERT_TRUE(s["complete"].get<bool>());
   for (const auto& c : s["checks"]) EXPECT_TRUE(c["pass"].get<bool>()) << c["name"] << " " << c["measured"];
@@ -24,5 +29,14 @@ TEST(TfmMms2dFull, EveryFieldConvergesAtFirstOrder) {
     EXPECT_LT(r, 5.0) << f;   // not spuriously fast (order < 2.3)
     EXPECT_LT(runs[2][f].get<double>(), 0.05) << f;
   }
-  for (const auto& r : runs) EXPECT_LT(std::abs(r["solids_volume_budget_error"].get<double>()), 1e-10);
+  for (const auto& r : runs) {
+    EXPECT_LT(std::abs(r["solids_volume_budget_error"].get<double>()), 1e-10);
+    EXPECT_TRUE(r["steady_state_reached"].get<bool>());
+  }
 }
+
+}  // namespace
+
+TEST(TfmMms2dFull, EveryFieldConvergesAtFirstOrderFluxConvection) { expect_first_order("flux"); }
+
+TEST(TfmMms2dFull, EveryFieldConvergesAtFirstOrderPlainConvection) { expect_first_order("plain"); }
