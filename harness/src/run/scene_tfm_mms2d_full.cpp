@@ -61,11 +61,13 @@
 // Measured, 16 -> 32 -> 64 (errors at 64: alpha_s, u_s, v_s, u_g, v_g, p, theta):
 //   solids_convection = flux (default; the tfm_bubbling_bed default): 2.7e-3, 1.6e-2, 1.8e-2,
 //     1.8e-2, 7.6e-3, 6.4e-5, 6.4e-3; orders 1.12 / 1.07, 1.08 / 1.04, 1.09 / 1.03, 1.05 / 1.02,
-//     1.07 / 1.02, 1.10 / 1.04, 1.13 / 1.07; 11 s (64: 879 steps to t = 4 s).
+//     1.07 / 1.02, 1.10 / 1.04, 1.13 / 1.07; 5 s (64: 879 steps to t = 4 s). With 128 (errors
+//     1.3e-3, 8.0e-3, 9.0e-3, 8.8e-3, 3.8e-3, 3.2e-5, 3.1e-3) the 64 -> 128 orders are 1.03, 1.02,
+//     1.01, 1.01, 1.00, 1.02, 1.04 (128: 5036 steps to t = 11.5 s, 106 s).
 //   solids_convection = plain: 2.9e-3, 1.7e-2, 1.9e-2, 1.9e-2, 8.2e-3, 6.7e-5, 6.7e-3; orders
 //     1.10 / 1.05, 1.08 / 1.04, 1.06 / 1.02, 1.05 / 1.03, 1.02 / 1.00, 1.08 / 1.03, 1.11 / 1.05;
 //     43 s (64: 4396 steps to t = 20 s: the lagged viscous inertia below slows the march).
-//   The quick 8 / 16 / 32 ladder: < 1 s.
+//   The test's 8 / 16 / 32 ladder: < 1 s.
 //
 // Unsteady (steady = false, period, t_end = time of comparison, dt = courant min(dx, dy) / u_ref;
 // measured with t_end = 0.3 s, u_ref = 0.1): the errors do NOT converge with dt ~ h. Two lags of

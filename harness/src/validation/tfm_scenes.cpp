@@ -16,8 +16,8 @@ const std::vector<QuickScene>& tfm_scene_list() {
       {"tfm_packed_bed.json", {}, {"u_superficial=[0.002, 0.005, 0.01, 0.02, 0.04]"}},
       {"tfm_mms.json", {}, {"cells_ladder=[50, 100, 200, 400, 800]"}},
       {"tfm_mms_2d.json", {}, {"grid_ladder=[8, 16, 32, 64]", "steps_ladder=[20, 40, 80, 160]"}},
-      // full 2D system, steady: quick = 8 / 16 / 32 (< 1 s); --full = the file's 16 / 32 / 64 (~ 45 s)
-      {"tfm_mms_2d_full.json", {"grid_ladder=[8, 16, 32]"}, {}},
+      // full 2D system, steady: quick = the file's 16 / 32 / 64 (5 s CPU); --full adds 128 (~ 110 s)
+      {"tfm_mms_2d_full.json", {}, {"grid_ladder=[16, 32, 64, 128]"}},
       {"tfm_fluidization.json", {}, {}},
       {"tfm_homogeneous_shear.json", {}, {"alpha_s=[0.01, 0.05, 0.1, 0.2, 0.3, 0.4, 0.5, 0.55, 0.6]"}},
       // granular Couette: quick = alpha_s = 0.3, both wall types (~ 3 s CPU); --full = 0.1, 0.3, 0.5
