@@ -31,7 +31,8 @@
 // Measured (quick version of the validation section: 1500 spheres, 0.02 m x 0.1 m, 8 x 40 cells,
 // k_n = 50 N/m, 10 steps per contact, 2 s, statistics after 0.7 s): dp / weight 0.960 (batch-means
 // uncertainty 3.4 %), exchange residual 4e-15, gas books 1e-15, volume balance 7e-11, H / H_mf 1.67
-// (slug band [1, 4.68]), 30 s. The lattice start throws one large slug (bed top 84 mm at 0.3 s in
+// (slug band [1, 4.68]), 18.6 s CPU (25.1 s before the in-place stencils; A/B over 1 s of bed time
+// side by side 10.1 -> 8.0 s, series bit-identical). The lattice start throws one large slug (bed top 84 mm at 0.3 s in
 // the quick bed, the lid at 0.4 s in the full one) that has decayed by ~0.6 s: statistics start at
 // 0.7 s. Full scene (1e4 spheres, 0.05 m x 0.2 m, 20 x 80, 3 s; run with statistics after 0.5 s,
 // 32 min wall on a shared core): dp / weight 0.983 (+-1.5 %), H / H_mf 1.55, bed-height std 8 mm,
