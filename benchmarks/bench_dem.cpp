@@ -58,20 +58,37 @@ void BM_HcsStep(benchmark::State& state) {
 // Scaling 10^3 .. 10^5 at alpha_s = 0.1, and the LAMMPS comparison sizes (22^3) at 0.1 and 0.3.
 BENCHMARK(BM_HcsStep)->Args({10, 10})->Args({22, 10})->Args({22, 30})->Args({47, 10})->Unit(benchmark::kMillisecond);
 
-// OpenMP: the same HCS step on 1 and 2 threads (wall-clock time; the engine splits the integrator
-// and the force loop, pair forces of the second thread go through a private buffer).
+// OpenMP: the same HCS step on 1 and 2 threads side by side, N = 10^3, 10^4, 10^5 (alpha_s = 0.1)
+// and 22^3 at alpha_s = 0.3. Wall-clock time (UseRealTime) with the process CPU time beside it
+// (MeasureProcessCPUTime: CPU/real ~ 2 means both threads worked the whole step; far below 2 on a
+// loaded machine means a thread waited, preempted). parallel_min = 0 so that the team also runs at
+// N = 10^3 (the engine's default runs N < 4096 serial). Counters: the wall time per step of the
+// phases (Engine::phase_times): integrate = opening kick + drift + rebuild test + force reset,
+// build = neighbour-list rebuilds (amortised), forces = pair loop + reduction + walls + closing
+// kick, books = tallies. Meaningful on an idle machine only (check `uptime`); run
+//   taskset -c 0,1 build/<dir>/benchmarks/bench_dem --benchmark_filter=HcsStepThreads --benchmark_repetitions=3
 void BM_HcsStepThreads(benchmark::State& state) {
   const int side = int(state.range(0));
   const double alpha = double(state.range(1)) / 100.0;
   Hcs e;
+  e.parallel_min = 0;
   setup(e, side, alpha, int(state.range(2)));
   for (int s = 0; s < 200; ++s) e.step();
+  e.profile = true;
+  e.phase_times = {};
+  const std::uint64_t s0 = e.steps;
   for (auto _ : state) e.step();
+  const double ns = double(e.steps - s0);
   state.SetItemsProcessed(state.iterations() * std::int64_t(e.p.size()));
   state.counters["threads"] = double(state.range(2));
+  state.counters["integrate_us"] = 1e6 * e.phase_times.integrate / ns;
+  state.counters["build_us"] = 1e6 * e.phase_times.build / ns;
+  state.counters["forces_us"] = 1e6 * e.phase_times.forces / ns;
+  state.counters["books_us"] = 1e6 * e.phase_times.books / ns;
 }
 BENCHMARK(BM_HcsStepThreads)
-    ->Args({22, 10, 1})->Args({22, 10, 2})->Args({22, 30, 1})->Args({22, 30, 2})->Args({47, 10, 1})->Args({47, 10, 2})
-    ->UseRealTime()->Unit(benchmark::kMillisecond);
+    ->Args({10, 10, 1})->Args({10, 10, 2})->Args({22, 10, 1})->Args({22, 10, 2})->Args({47, 10, 1})->Args({47, 10, 2})
+    ->Args({22, 30, 1})->Args({22, 30, 2})
+    ->UseRealTime()->MeasureProcessCPUTime()->Unit(benchmark::kMillisecond);
 
 BENCHMARK_MAIN();

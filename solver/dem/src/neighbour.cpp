@@ -1,21 +1,24 @@
 #include "ktgf/solver/dem/neighbour.hpp"
 
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
 #include <algorithm>
 #include <cmath>
-#include <unordered_map>
 
 namespace ktgf::solver::dem {
 
 namespace {
 
 template <int D>
-double pair_cut2(const Particles<D>& p, std::size_t i, std::size_t j, double skin) noexcept {
+inline double pair_cut2(const Particles<D>& p, std::size_t i, std::size_t j, double skin) noexcept {
   const double c = p.r[i] + p.r[j] + skin;
   return c * c;
 }
 
 template <int D>
-double dist2(const Particles<D>& p, const Domain<D>& dom, std::size_t i, std::size_t j) noexcept {
+inline double dist2(const Particles<D>& p, const Domain<D>& dom, std::size_t i, std::size_t j) noexcept {
   Vec<D> d;
   for (int k = 0; k < D; ++k) d[k] = p.x[k][j] - p.x[k][i];
   dom.minimum_image(d);
@@ -25,7 +28,7 @@ double dist2(const Particles<D>& p, const Domain<D>& dom, std::size_t i, std::si
 }  // namespace
 
 template <int D>
-void NeighbourList<D>::build(Particles<D>& p, const Domain<D>& dom) {
+void NeighbourList<D>::build(Particles<D>& p, const Domain<D>& dom, int threads) {
   const std::size_t n = p.size();
   if (dom.sheared()) {
     for (std::size_t i = 0; i < n; ++i) {
@@ -39,19 +42,44 @@ void NeighbourList<D>::build(Particles<D>& p, const Domain<D>& dom) {
         for (auto& xk : p.x[k]) xk = dom.wrap(k, xk);
   }
 
-  // Keep the non-zero history of the old list, keyed by the pair.
-  std::unordered_map<std::uint64_t, std::size_t> old;
-  for (std::size_t q = 0; q < first.size(); ++q) {
-    bool any = touching[q] != 0;
-    for (const auto& h : history) any = any || h[q] != 0.0;
-    if (any) old.emplace((std::uint64_t(first[q]) << 32) | second[q], q);
+  // Keep the non-zero history of the old list: the old pairs with history, bucketed by their
+  // first (lower) index (counting sort; a lookup scans the few pairs of one particle).
+  std::vector<std::uint32_t> old_start(n + 1, 0), old_q;
+  {
+    std::vector<std::uint8_t> keep(first.size(), 0);
+    std::size_t kept = 0;
+    for (std::size_t q = 0; q < first.size(); ++q) {
+      bool any = touching[q] != 0;
+      for (const auto& h : history) any = any || h[q] != 0.0;
+      if (any && first[q] < n) {
+        keep[q] = 1;
+        ++old_start[first[q] + 1];
+        ++kept;
+      }
+    }
+    for (std::size_t i = 0; i < n; ++i) old_start[i + 1] += old_start[i];
+    old_q.resize(kept);
+    std::vector<std::uint32_t> fill(old_start.begin(), old_start.end() - 1);
+    for (std::size_t q = 0; q < first.size(); ++q)
+      if (keep[q]) old_q[fill[first[q]]++] = std::uint32_t(q);
   }
-  auto old_hist = std::move(history);
-  std::vector<std::uint8_t> old_touch = std::move(touching);
+  // the old list moves to the scratch arrays (whose capacity, from the build before, the new
+  // list reuses: no reallocation and page faults in steady state)
+  std::swap(second, second_prev_);
+  std::swap(history, hist_prev_);
+  std::swap(touching, touch_prev_);
+  const auto& old_second = second_prev_;
+  const auto& old_hist = hist_prev_;
+  const auto& old_touch = touch_prev_;
   touching.clear();
   first.clear();
   second.clear();
   for (auto& h : history) h.clear();
+  auto find_old = [&](std::size_t a, std::size_t b) -> std::size_t {
+    for (std::uint32_t k = old_start[a]; k < old_start[a + 1]; ++k)
+      if (old_second[old_q[k]] == b) return old_q[k];
+    return std::size_t(-1);
+  };
 
   double rmax = 0;
   for (double r : p.r) rmax = std::max(rmax, r);
@@ -91,7 +119,12 @@ void NeighbourList<D>::build(Particles<D>& p, const Domain<D>& dom) {
   std::size_t ncell = 1;
   for (int k = 0; k < D; ++k) ncell *= std::size_t(nc[k]);
 
-  std::vector<std::size_t> cell_of(n), start(ncell + 1, 0), items(n);
+  auto& cell_of = cell_of_;
+  auto& start = start_;
+  auto& items = items_;
+  cell_of.resize(n);
+  items.resize(n);
+  start.assign(ncell + 1, 0);
   for (std::size_t i = 0; i < n; ++i) {
     std::size_t c = 0;
     for (int k = D - 1; k >= 0; --k) {
@@ -108,22 +141,30 @@ void NeighbourList<D>::build(Particles<D>& p, const Domain<D>& dom) {
     for (std::size_t i = 0; i < n; ++i) items[fill[cell_of[i]]++] = i;
   }
 
-  auto emit = [&](std::size_t i, std::size_t j) {
+  // Pairs go to one output per thread (thread 0: the list itself), each thread taking a
+  // contiguous range of cells; the outputs are appended in thread order, so the list (order
+  // included) is the serial one whatever the thread count.
+  struct Out {
+    std::vector<std::uint32_t> first, second;
+    std::array<std::vector<double>, history_size> history;
+    std::vector<std::uint8_t> touching;
+  };
+  auto emit = [&](Out& o, std::size_t i, std::size_t j) {
     const std::size_t a = std::min(i, j), b = std::max(i, j);
     if (dist2<D>(p, dom, a, b) >= pair_cut2<D>(p, a, b, skin_ + reach)) return;
-    first.push_back(std::uint32_t(a));
-    second.push_back(std::uint32_t(b));
-    auto it = old.empty() ? old.end() : old.find((std::uint64_t(a) << 32) | b);
-    for (std::size_t k = 0; k < history.size(); ++k)
-      history[k].push_back(it == old.end() ? 0.0 : old_hist[k][it->second]);
-    touching.push_back(it == old.end() ? 0 : old_touch[it->second]);
+    o.first.push_back(std::uint32_t(a));
+    o.second.push_back(std::uint32_t(b));
+    const std::size_t q = find_old(a, b);
+    for (std::size_t k = 0; k < history_size; ++k) o.history[k].push_back(q == std::size_t(-1) ? 0.0 : old_hist[k][q]);
+    o.touching.push_back(q == std::size_t(-1) ? 0 : old_touch[q]);
   };
 
   // Lees-Edwards: full stencil, each pair emitted from the cell of its lower index; a neighbour
   // row across the y boundary is shifted along x by the offset, covered by 4 cells in x.
-  if (dom.sheared()) {
-    const double w0 = ext[0] / double(nc[0]);
-    for (std::size_t c = 0; c < ncell; ++c) {
+  const double w0 = ext[0] / double(nc[0]);
+  auto cell_pairs_le = [&](Out& o, std::size_t c) {
+    {
+      if (start[c] == start[c + 1]) return;
       std::array<long, D> cc{};
       std::size_t rest = c;
       for (int k = 0; k < D; ++k) {
@@ -158,22 +199,24 @@ void NeighbourList<D>::build(Particles<D>& p, const Domain<D>& dom) {
             for (std::size_t a = start[c]; a < start[c + 1]; ++a) {
               const std::size_t i = items[a];
               for (std::size_t b = start[nb]; b < start[nb + 1]; ++b)
-                if (items[b] > i) emit(i, items[b]);
+                if (items[b] > i) emit(o, i, items[b]);
             }
           }
         }
     }
-  }
+  };
   // Visit each unordered pair of cells once: neighbour offsets on the "upper" half stencil.
   constexpr int nstencil = (D == 3) ? 27 : 9;
-  for (std::size_t c = 0; c < (dom.sheared() ? 0 : ncell); ++c) {
+  auto cell_pairs = [&](Out& o, std::size_t c) {
+    if (start[c] == start[c + 1]) return;  // empty cell: no pairs start here
     std::array<long, D> cc{};
     std::size_t rest = c;
     for (int k = 0; k < D; ++k) {
       cc[k] = long(rest % std::size_t(nc[k]));
       rest /= std::size_t(nc[k]);
     }
-    std::vector<std::size_t> seen;  // neighbour cells already visited from c (wrap may alias)
+    std::array<std::size_t, nstencil> seen;  // neighbour cells already visited from c (wrap may alias)
+    int nseen = 0;
     for (int s = 0; s < nstencil; ++s) {
       int code = s;
       std::size_t nb = 0, mul = 1;
@@ -182,20 +225,62 @@ void NeighbourList<D>::build(Particles<D>& p, const Domain<D>& dom) {
         const long off = long(code % 3) - 1;
         code /= 3;
         long ck = cc[k] + off;
-        if (dom.periodic[k]) ck = (ck % nc[k] + nc[k]) % nc[k];
+        if (dom.periodic[k]) ck = ck < 0 ? ck + nc[k] : (ck >= nc[k] ? ck - nc[k] : ck);  // off in {-1, 0, 1}
         else if (ck < 0 || ck >= nc[k]) ok = false;
         nb += std::size_t(ck) * mul;
         mul *= std::size_t(nc[k]);
       }
-      if (!ok || nb < c) continue;
-      if (std::find(seen.begin(), seen.end(), nb) != seen.end()) continue;
-      seen.push_back(nb);
+      if (!ok || nb < c || start[nb] == start[nb + 1]) continue;
+      if (std::find(seen.begin(), seen.begin() + nseen, nb) != seen.begin() + nseen) continue;
+      seen[std::size_t(nseen++)] = nb;
       for (std::size_t a = start[c]; a < start[c + 1]; ++a) {
         const std::size_t i = items[a];
         const std::size_t b0 = (nb == c) ? a + 1 : start[nb];
-        for (std::size_t b = b0; b < start[nb + 1]; ++b) emit(i, items[b]);
+        for (std::size_t b = b0; b < start[nb + 1]; ++b) emit(o, i, items[b]);
       }
     }
+  };
+  const int nt = std::max(1, std::min<int>(threads, int(n / 2048) + 1));
+  std::vector<Out> outs(static_cast<std::size_t>(nt));
+  // thread 0 writes into the list's own (cleared) vectors: no copy in the serial case
+  outs[0].first = std::move(first);
+  outs[0].second = std::move(second);
+  outs[0].history = std::move(history);
+  outs[0].touching = std::move(touching);
+  auto run_cells = [&](int t) {
+    // cells [c0, c1) of thread t: balanced by particle count
+    auto cell_at = [&](int u) {
+      if (u >= nt) return ncell;
+      const std::size_t target = n * std::size_t(u) / std::size_t(nt);
+      return std::size_t(std::lower_bound(start.begin(), start.end() - 1, target) - start.begin());
+    };
+    const std::size_t c0 = t == 0 ? 0 : cell_at(t), c1 = cell_at(t + 1);
+    Out& o = outs[std::size_t(t)];
+    if (dom.sheared())
+      for (std::size_t c = c0; c < c1; ++c) cell_pairs_le(o, c);
+    else
+      for (std::size_t c = c0; c < c1; ++c) cell_pairs(o, c);
+  };
+#ifdef _OPENMP
+  if (nt > 1) {
+#pragma omp parallel for num_threads(nt) schedule(static, 1)
+    for (int t = 0; t < nt; ++t) run_cells(t);
+  } else {
+    run_cells(0);
+  }
+#else
+  run_cells(0);
+#endif
+  first = std::move(outs[0].first);
+  second = std::move(outs[0].second);
+  history = std::move(outs[0].history);
+  touching = std::move(outs[0].touching);
+  for (std::size_t t = 1; t < outs.size(); ++t) {
+    first.insert(first.end(), outs[t].first.begin(), outs[t].first.end());
+    second.insert(second.end(), outs[t].second.begin(), outs[t].second.end());
+    for (std::size_t k = 0; k < history_size; ++k)
+      history[k].insert(history[k].end(), outs[t].history[k].begin(), outs[t].history[k].end());
+    touching.insert(touching.end(), outs[t].touching.begin(), outs[t].touching.end());
   }
   for (int k = 0; k < D; ++k) x0_[k] = p.x[k];
   le_shift0_ = dom.le_shift_total;
@@ -205,14 +290,31 @@ void NeighbourList<D>::build(Particles<D>& p, const Domain<D>& dom) {
 
 template <int D>
 bool NeighbourList<D>::needs_rebuild(const Particles<D>& p, const Domain<D>& dom) const noexcept {
-  if (!dom.sheared()) return needs_rebuild(p);
+  return needs_rebuild(p, dom, 0, p.size());
+}
+
+template <int D>
+bool NeighbourList<D>::needs_rebuild(const Particles<D>& p, const Domain<D>& dom, std::size_t lo,
+                                     std::size_t hi) const noexcept {
   const std::size_t n = p.size();
   if (x0_[0].size() != n) return true;
+  if (!dom.sheared()) {
+    const double lim2 = 0.25 * skin_ * skin_;
+    for (std::size_t i = lo; i < hi; ++i) {
+      double d2 = 0;
+      for (int k = 0; k < D; ++k) {
+        const double d = p.x[k][i] - x0_[k][i];
+        d2 += d * d;
+      }
+      if (d2 > lim2) return true;
+    }
+    return false;
+  }
   const double gdt = (dom.le_shift_total - le_shift0_) / dom.length(1);  // shear_rate * time since build
   const double budget = 0.5 * (skin_ - std::abs(gdt) * cutoff_);
   if (budget <= 0) return true;
   const double lim2 = budget * budget;
-  for (std::size_t i = 0; i < n; ++i) {
+  for (std::size_t i = lo; i < hi; ++i) {
     double d2 = 0;
     for (int k = 0; k < D; ++k) {
       double d = p.x[k][i] - x0_[k][i];

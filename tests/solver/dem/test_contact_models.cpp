@@ -146,6 +146,67 @@ TEST(Epsd, RollingSphereDeceleratesAtFiveSeventhsMuRG) {
   EXPECT_LT(std::abs(eng.p.w[1][0]) * r, 2e-3 * v0);
 }
 
+// Books of the wall contact with rolling resistance (issue 4 b): a sphere (disc) launched sliding
+// on a wall under gravity (v0 = 1, no spin, mu = 0.3, EPSD mu_r = 0.05): Coulomb sliding, then
+// rolling decelerated by the plastic rolling torque; the wall's normal dashpot, tangential spring
+// and rolling spring are all active. KE + rot + potential + elastic (normal, tangential, rolling
+// springs) + normal damping + sliding + rolling loss must stay at E_0. Measured (20 000 steps at
+// t_c/50, then t_c/100): 3D -1.4e-9, -1.6e-10; 2D -1.9e-7, -4.8e-8 (ratio 4.0: velocity Verlet's
+// own O(dt^2)). A missing book term fails them: without the opening half kick of the rolling
+// dashpot the drift is -1.2e-6 (3D) and -2.1e-4 (2D), without the tangential spring's
+// (xo_vo = 0) -0.15 and -0.17 (measured by mutating the engine). Tolerances: ~10x the t_c/50 figures.
+// (A sphere started already rolling has an elastic first step whose dashpot torque c_r omega is
+// ~200x the plastic limit: its one-off Verlet error h^2 T^2/(2 I) is 4.6e-7 E_0 at t_c/200, also O(dt^2).)
+template <int D>
+double rolling_on_wall_drift(double dt_factor, Books* out = nullptr) {
+  Engine<D, contact::Hooke, contact::LinearHistory, contact::Epsd> eng;
+  const double r = 5e-3, rho = 2600, g = 9.81;
+  eng.normal.k_n = 1e5;
+  eng.tangential = {2.857e4, 0.0, 0.3};
+  eng.rolling = {0.05, 0.3, 2.25};
+  eng.dashpot = LinearDashpot(eng.normal, 0.5);
+  Vec<D> x{}, v{};
+  v[0] = 1.0;
+  eng.p.add(x, v, r, rho);
+  const double m = eng.p.m[0];
+  eng.p.x[D - 1][0] = r - m * g / 1e5;  // static overlap
+  Wall<D> w;
+  w.normal[D - 1] = 1;
+  w.e = 0.5;
+  w.mu = 0.3;
+  eng.dom.walls.push_back(w);
+  eng.wall_dashpot.emplace_back(eng.normal, 0.5);
+  eng.wall_tangential.push_back(eng.tangential);
+  eng.gravity[D - 1] = -g;
+  eng.dt = 2 * std::numbers::pi * std::sqrt(m / 1e5) / 50 / dt_factor;
+  eng.nl.set_skin(1e-3);
+  eng.init();
+  const double tot0 = eng.books.total();
+  for (int s = 0; s < int(20000 * dt_factor); ++s) eng.step();
+  eng.update_kinetic();
+  if (out) *out = eng.books;
+  return (eng.books.total() - tot0) / tot0;
+}
+
+TEST(Books, EpsdRollingOnWallCloses3D) {
+  Books b;
+  const double d = rolling_on_wall_drift<3>(1.0, &b);
+  const double e0 = b.total() / (1 + d);
+  EXPECT_GT(b.diss_sliding, 0.1 * e0);  // it slid
+  EXPECT_GT(b.diss_rolling, 0.05 * e0);  // and rolled against the resistance
+  EXPECT_LT(std::abs(d), 1.5e-8) << d;
+}
+
+TEST(Books, EpsdRollingOnWallCloses2DAndDriftIsDtSquared) {
+  Books b;
+  const double d1 = rolling_on_wall_drift<2>(1.0, &b), d2 = rolling_on_wall_drift<2>(2.0);
+  const double e0 = b.total() / (1 + d1);
+  EXPECT_GT(b.diss_sliding, 0.1 * e0);
+  EXPECT_GT(b.diss_rolling, 0.05 * e0);
+  EXPECT_LT(std::abs(d1), 2e-6) << d1;
+  EXPECT_GT(std::abs(d1) / std::abs(d2), 3.0) << d1 << " " << d2;  // 4 for O(dt^2), 2 for a book error
+}
+
 // Cohesion acts across a gap: the neighbour list reaches s_cut beyond contact, the force is the
 // catalogue's F(s) = A R*/(6 s^2), and an elastic cohesive pair keeps its energy (U(s) in the books).
 TEST(VanDerWaals, AttractsAcrossGapAndBooksClose) {

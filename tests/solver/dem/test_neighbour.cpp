@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <random>
 
 #include "ktgf/solver/dem/neighbour.hpp"
@@ -80,4 +81,29 @@ TEST(NeighbourList, KeepsHistoryAcrossRebuild) {
       EXPECT_EQ(nl.touching[q], 1);
     }
   EXPECT_TRUE(found);
+}
+
+// The cell sweep split over threads gives the serial list, order and carried history included.
+TEST(NeighbourList, ThreadedBuildEqualsSerial) {
+  Particles<3> p;
+  Domain<3> dom;
+  fill<3>(p, dom, 6000, 2.2, true, 9);
+  NeighbourList<3> a(0.03), b(0.03);
+  a.build(p, dom, 1);
+  b.build(p, dom, 2);
+  ASSERT_GT(a.first.size(), 1000u);
+  for (std::size_t q = 0; q < a.first.size(); q += 7) {
+    a.history[0][q] = b.history[0][q] = 1e-6 * double(q);
+    a.touching[q] = b.touching[q] = 1;
+  }
+  for (std::size_t i = 0; i < p.size(); ++i) p.x[0][i] += 0.004 * std::sin(double(i));
+  a.build(p, dom, 1);
+  b.build(p, dom, 2);
+  EXPECT_EQ(a.first, b.first);
+  EXPECT_EQ(a.second, b.second);
+  EXPECT_EQ(a.touching, b.touching);
+  for (int k = 0; k < NeighbourList<3>::history_size; ++k) EXPECT_EQ(a.history[std::size_t(k)], b.history[std::size_t(k)]);
+  std::size_t kept = 0;
+  for (double h : a.history[0]) kept += h != 0.0;
+  EXPECT_GT(kept, 100u);  // history carried over
 }

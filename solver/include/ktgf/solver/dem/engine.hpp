@@ -2,13 +2,18 @@
 // lists, periodic axes and plane walls (walls use the same contact kernels as pairs), and the
 // energy books. One instantiation per (dimension, normal, tangential, rolling, cohesion) choice:
 // every slot is resolved at compile time, so a `None` term costs nothing in the contact loop.
-// OpenMP (when the build has it): the integrator and the force loop are split over a team of
-// threads, pair forces of threads >= 1 accumulate in private buffers (see compute_forces).
+// OpenMP (when the build has it): a step is two team passes, (1) the opening half kick, drift,
+// force reset and rebuild test over each thread's particle range, and (2) the pair loop split
+// over the pairs (forces of threads >= 1 into private buffers, added back only where they wrote),
+// walls and closing kick over the particle ranges; a list rebuild between the two splits its cell
+// sweep over the team (NeighbourList::build). threads = 1 runs the same arithmetic serially.
 #pragma once
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <ctime>
 #include <functional>
 #include <vector>
 
@@ -52,6 +57,19 @@ class Engine {
   /// counts differ by the round-off of the force sums.
   int threads = 1;
   std::size_t parallel_min = 4096;
+  /// Wall time per phase of step() [s], accumulated while `profile` is set (for benchmarks).
+  struct PhaseTimes {
+    double integrate = 0;  ///< opening half kick, drift, rebuild test, force reset
+    double build = 0;      ///< neighbour-list rebuilds
+    double forces = 0;     ///< pair loop, buffer reduction, walls, closing half kick
+    double books = 0;      ///< tallies into the books, body force
+    /// CPU time of each team thread's own work [s]: the integrator pass, its pair range, its
+    /// reduction + walls + closing kick (waits at barriers excluded). On a loaded machine the
+    /// wall times above include preemption; max over threads of these does not.
+    std::vector<std::array<double, 3>> thread_cpu;
+  };
+  bool profile = false;
+  PhaseTimes phase_times;
   Vec<D> gravity{};
   double dt = 0;
   double time = 0;
@@ -79,16 +97,31 @@ class Engine {
   /// One velocity-Verlet step.
   void step() {
     const std::size_t n = p.size();
-    on_team(team(), [&](int t, int nt) {
-      const std::size_t lo = split(n, t, nt), hi = split(n, t + 1, nt);
-      kick_range(0.5 * dt, lo, hi);
-      drift_range(lo, hi);
+    const int nt = team();
+    const double t0 = profile ? now() : 0.0;
+    dom.advance_shear(dt);  // only the Lees-Edwards offset: the rebuild test below needs it
+    flags_.assign(std::size_t(nt), Flag{});
+    if (profile && phase_times.thread_cpu.size() < std::size_t(nt)) phase_times.thread_cpu.resize(std::size_t(nt));
+    on_team(nt, [&](int t, int team_n) {
+      const double c0 = profile ? thread_cpu_now() : 0.0;
+      const std::size_t lo = split(n, t, team_n), hi = split(n, t + 1, team_n);
+      kick_drift_reset(0.5 * dt, lo, hi);
+      const bool moved = nl.needs_rebuild(p, dom, lo, hi);
+      flags_[std::size_t(t)].moved = moved;
+      if (profile) add_cpu(t, 0, c0);
     });
-    dom.advance_shear(dt);
-    if (nl.needs_rebuild(p, dom)) nl.build(p, dom);
-    compute_forces(0.5 * dt);  // and the closing half kick
+    bool rebuild = false;
+    for (const auto& f : flags_) rebuild = rebuild || f.moved;
+    const double t1 = profile ? now() : 0.0;
+    if (rebuild) nl.build(p, dom, nt);
+    const double t2 = profile ? now() : 0.0;
+    compute_forces(0.5 * dt, true);  // and the closing half kick
     time += dt;
     ++steps;
+    if (profile) {
+      phase_times.integrate += t1 - t0;
+      phase_times.build += t2 - t1;
+    }
   }
 
   /// Kinetic energies into the books (called by init and on demand).
@@ -153,9 +186,32 @@ class Engine {
   struct Sink {
     std::array<double*, D> f{};
     std::array<double*, S> t{};
+    std::vector<std::uint32_t>* touched = nullptr;  ///< buffers: the particles written, for the reduction
+    void mark(std::size_t i, std::size_t j) const {
+      if (touched) {
+        touched->push_back(std::uint32_t(i));
+        touched->push_back(std::uint32_t(j));
+      }
+    }
   };
   std::vector<Tally> tallies_;
   std::vector<std::array<std::vector<double>, D + S>> buf_;  // [thread][component][particle], kept zero
+  std::vector<std::vector<std::uint32_t>> touched_;           // [thread]: particles written in buf_
+  struct alignas(64) Flag {
+    bool moved = false;
+  };
+  std::vector<Flag> flags_;
+  static double now() noexcept {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+  }
+  static double thread_cpu_now() noexcept {
+    timespec ts{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+    return double(ts.tv_sec) + 1e-9 * double(ts.tv_nsec);
+  }
+  void add_cpu(int t, int phase, double c0) noexcept {
+    phase_times.thread_cpu[std::size_t(t)][std::size_t(phase)] += thread_cpu_now() - c0;
+  }
 
   /// Threads for this particle count (1 without OpenMP or below parallel_min).
   [[nodiscard]] int team() const noexcept {
@@ -197,6 +253,46 @@ class Engine {
         for (std::size_t i = lo; i < hi; ++i) w[i] += h * t[i] * ii[i];
       }
     }
+  }
+  /// The opening half kick, the drift and the force reset in one pass per component (v, x, f
+  /// read once; the same arithmetic as kick_range, drift_range, reset_forces in turn).
+  void kick_drift_reset(double h, std::size_t lo, std::size_t hi) noexcept {
+    for (int k = 0; k < D; ++k) {
+      double* __restrict v = p.v[k].data();
+      double* __restrict x = p.x[k].data();
+      double* __restrict f = p.f[k].data();
+      const double* __restrict im = p.inv_m.data();
+      const double* __restrict m = p.m.data();
+      const double g = gravity[k], step = dt;
+      for (std::size_t i = lo; i < hi; ++i) {
+        const double vi = v[i] + h * f[i] * im[i];
+        v[i] = vi;
+        x[i] += step * vi;
+        f[i] = m[i] * g;
+      }
+    }
+    if constexpr (spins) {
+      for (int k = 0; k < S; ++k) {
+        double* __restrict w = p.w[k].data();
+        double* __restrict t = p.t[k].data();
+        const double* __restrict ii = p.inv_i.data();
+        for (std::size_t i = lo; i < hi; ++i) {
+          w[i] += h * t[i] * ii[i];
+          t[i] = 0.0;
+        }
+      }
+    }
+  }
+  /// Force = gravity, torque = 0 on [lo, hi) (the start of a force evaluation).
+  void reset_forces(std::size_t lo, std::size_t hi) noexcept {
+    for (int k = 0; k < D; ++k) {
+      double* __restrict f = p.f[k].data();
+      const double* __restrict m = p.m.data();
+      const double g = gravity[k];
+      for (std::size_t i = lo; i < hi; ++i) f[i] = m[i] * g;
+    }
+    if constexpr (spins)
+      for (int k = 0; k < S; ++k) std::fill(p.t[k].begin() + std::ptrdiff_t(lo), p.t[k].begin() + std::ptrdiff_t(hi), 0.0);
   }
   void drift_range(std::size_t lo, std::size_t hi) noexcept {
     for (int k = 0; k < D; ++k) {
@@ -497,6 +593,7 @@ class Engine {
             out.f[k][i] += fk;
             out.f[k][j] -= fk;
           }
+          out.mark(i, j);
         }
       }
       return;
@@ -535,6 +632,7 @@ class Engine {
       out.f[k][i] += c.f[k];
       out.f[k][j] -= c.f[k];
     }
+    out.mark(i, j);
     if constexpr (has_tangential<Tangential>) {
       for (int k = 0; k < D; ++k) nl.history[k][q] = xi[k];
       const Spin<D> arm = cross_to_spin<D>(nv, c.ft);
@@ -657,10 +755,13 @@ class Engine {
 
   /// Forces, torques and books at the current positions; then, when kick_h != 0 and there is
   /// no body force, the closing half kick (fused into the same pass over the particles).
+  /// forces_reset: p.f = m g and p.t = 0 are already set (step() does it in its first pass).
   /// Threads: thread t owns particles [n t/T, n (t+1)/T) and pairs [P t/T, P (t+1)/T); pair
-  /// forces of threads >= 1 go to private buffers added after the pair loop. The contact
-  /// history of a pair (or of a particle's wall contact) is read and written by one thread only.
-  void compute_forces(double kick_h = 0.0) {
+  /// forces of threads >= 1 go to private buffers added after the pair loop, over the particles
+  /// they wrote (a list kept by the pair loop) or, when that list is long, over all of them. The
+  /// contact history of a pair (or of a particle's wall contact) is read and written by one thread only.
+  void compute_forces(double kick_h = 0.0, bool forces_reset = false) {
+    const double t0 = profile ? now() : 0.0;
     const std::size_t n = p.size(), np = nl.first.size();
     const int nt = team();
     tallies_.resize(std::size_t(nt));
@@ -671,50 +772,67 @@ class Engine {
       t.wall_load.assign(dom.walls.size(), Vec<D>{});
     }
     if (buf_.size() < std::size_t(nt)) buf_.resize(std::size_t(nt));
+    if (touched_.size() < std::size_t(nt)) touched_.resize(std::size_t(nt));
     for (int t = 1; t < nt; ++t)
       for (int k = 0; k < (spins ? D + S : D); ++k)
         if (buf_[std::size_t(t)][std::size_t(k)].size() != n) buf_[std::size_t(t)][std::size_t(k)].assign(n, 0.0);
     const bool fuse_kick = kick_h != 0.0 && !body_force;
+    if (profile && phase_times.thread_cpu.size() < std::size_t(nt)) phase_times.thread_cpu.resize(std::size_t(nt));
     on_team(nt, [&](int t, int team_n) {
+      double c0 = profile ? thread_cpu_now() : 0.0;
       const std::size_t lo = split(n, t, team_n), hi = split(n, t + 1, team_n);
-      for (int k = 0; k < D; ++k) {
-        double* __restrict f = p.f[k].data();
-        const double* __restrict m = p.m.data();
-        const double g = gravity[k];
-        for (std::size_t i = lo; i < hi; ++i) f[i] = m[i] * g;
-      }
-      if constexpr (spins)
-        for (int k = 0; k < S; ++k) std::fill(p.t[k].begin() + std::ptrdiff_t(lo), p.t[k].begin() + std::ptrdiff_t(hi), 0.0);
+      if (!forces_reset) reset_forces(lo, hi);
       Sink out;
       for (int k = 0; k < D; ++k) out.f[k] = t == 0 ? p.f[k].data() : buf_[std::size_t(t)][std::size_t(k)].data();
       if constexpr (spins)
         for (int k = 0; k < S; ++k) out.t[k] = t == 0 ? p.t[k].data() : buf_[std::size_t(t)][std::size_t(D + k)].data();
+      if (t > 0) {
+        out.touched = &touched_[std::size_t(t)];
+        out.touched->clear();
+      }
       Tally& tl = tallies_[std::size_t(t)];
 #ifdef _OPENMP
-      if (team_n > 1) {
+      if (team_n > 1 && !forces_reset) {
 #pragma omp barrier
       }
 #endif
       for (std::size_t q = split(np, t, team_n), qe = split(np, t + 1, team_n); q < qe; ++q) pair_force(q, out, tl);
+      if (profile) {
+        add_cpu(t, 1, c0);
+        c0 = thread_cpu_now();
+      }
       if (team_n > 1) {
 #ifdef _OPENMP
 #pragma omp barrier
 #endif
+        if (profile) c0 = thread_cpu_now();
         for (int s = 1; s < team_n; ++s) {
           auto& b = buf_[std::size_t(s)];
+          const auto& list = touched_[std::size_t(s)];
           for (int k = 0; k < (spins ? D + S : D); ++k) {
             double* __restrict dst = k < D ? p.f[k].data() : p.t[k - D].data();
             double* __restrict src = b[std::size_t(k)].data();
-            for (std::size_t i = lo; i < hi; ++i) {
-              dst[i] += src[i];
-              src[i] = 0.0;
+            if (list.size() < n / 2) {
+              // sparse: the entries thread s wrote (a particle listed twice adds 0 the second time)
+              for (const std::uint32_t i : list)
+                if (i >= lo && i < hi) {
+                  dst[i] += src[i];
+                  src[i] = 0.0;
+                }
+            } else {
+              for (std::size_t i = lo; i < hi; ++i) {
+                dst[i] += src[i];
+                src[i] = 0.0;
+              }
             }
           }
         }
       }
       if (!dom.walls.empty()) wall_forces(lo, hi, tl);
       if (fuse_kick) kick_range(kick_h, lo, hi);
+      if (profile) add_cpu(t, 2, c0);
     });
+    const double t1 = profile ? now() : 0.0;
     double elastic = 0, cohesive = 0;
     wall_load.assign(dom.walls.size(), Vec<D>{});
     for (const auto& tl : tallies_) {
@@ -734,6 +852,10 @@ class Engine {
     books.cohesive = cohesive;
     if (body_force) books.work_external += body_force(p, time) * dt;
     if (kick_h != 0.0 && !fuse_kick) on_team(nt, [&](int t, int team_n) { kick_range(kick_h, split(n, t, team_n), split(n, t + 1, team_n)); });
+    if (profile) {
+      phase_times.forces += t1 - t0;
+      phase_times.books += now() - t1;
+    }
   }
 };
 

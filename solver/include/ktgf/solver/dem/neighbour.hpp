@@ -2,6 +2,7 @@
 // when some particle has moved more than skin/2 since the last build. Tangential history
 // (one vector per pair) is carried over from the old list to the new one.
 #pragma once
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -21,13 +22,19 @@ class NeighbourList {
 
   /// Rebuild the pair list (pairs i < j with |d| < r_i + r_j + skin). Positions on periodic
   /// axes are wrapped into the box first. Keeps the history of pairs present in both lists.
-  void build(Particles<D>& p, const Domain<D>& dom);
+  /// threads > 1 (OpenMP builds): the cell sweep is split over that many threads (fewer for
+  /// small systems); the list, its order included, is the same for every thread count.
+  void build(Particles<D>& p, const Domain<D>& dom, int threads = 1);
   /// True when a rebuild is due (max displacement since the last build > skin/2).
   [[nodiscard]] bool needs_rebuild(const Particles<D>& p) const noexcept;
   /// Same, and under Lees-Edwards shear: displacements are measured relative to the shear flow
   /// at the build positions, plus the shear-rate term; pair distances then change by less than
   /// 2 max|peculiar displacement| + shear_rate t (2 r_max + skin), rebuild when that exceeds the skin.
   [[nodiscard]] bool needs_rebuild(const Particles<D>& p, const Domain<D>& dom) const noexcept;
+  /// The same test on particles [lo, hi) only (the engine runs it per block, fused with the
+  /// drift; the OR over all blocks is needs_rebuild(p, dom)).
+  [[nodiscard]] bool needs_rebuild(const Particles<D>& p, const Domain<D>& dom, std::size_t lo,
+                                   std::size_t hi) const noexcept;
   /// Brute-force pair list (all pairs within r_i + r_j + skin), sorted, for tests.
   [[nodiscard]] static std::vector<std::pair<std::uint32_t, std::uint32_t>> brute_force(const Particles<D>& p,
                                                                                        const Domain<D>& dom,
@@ -48,6 +55,11 @@ class NeighbourList {
   double le_shift0_ = 0.0;  ///< dom.le_shift_total at the last build
   double cutoff_ = 0.0;     ///< 2 r_max + skin at the last build
   std::array<std::vector<double>, D> x0_;  ///< positions at the last build
+  // scratch kept between builds (the previous list, the cell sort)
+  std::vector<std::uint32_t> second_prev_;
+  std::array<std::vector<double>, history_size> hist_prev_;
+  std::vector<std::uint8_t> touch_prev_;
+  std::vector<std::size_t> cell_of_, start_, items_;
 };
 
 }  // namespace ktgf::solver::dem
