@@ -54,7 +54,7 @@ json check(const std::string& name, double measured, double reference, double to
 json contact_defaults() {
   return {{"normal", "hooke"},   {"k_n", 1.0e4},  {"e_star", 1.0e8}, {"e", 0.9},   {"tangential", "none"},
           {"k_t", 2.857e3},      {"eta_t", 0.0},  {"mu", 0.5},       {"rolling", "none"}, {"mu_r", 0.0},
-          {"steps_per_contact", 50.0}, {"skin", 0.2},
+          {"steps_per_contact", 50.0}, {"skin", 0.2}, {"threads", 1},
           // mindlin, epsd, van_der_waals (catalogue defaults of contact/{tangential,rolling,cohesion}.hpp)
           {"g_star", 4.0e7}, {"eta_r", 0.3}, {"k_r_factor", 2.25}, {"cohesion", "none"}, {"hamaker", 1.0e-19},
           {"s_min", 4.0e-10}, {"s_cut", 1.0e-7}, {"r_asp", 0.0}};
@@ -75,6 +75,10 @@ void check_contact(const json& c) {
   need("mu_r", 0.0, inf, false, "must be >= 0");
   need("steps_per_contact", 0.0, inf, true, "must be positive");
   need("skin", 0.0, inf, true, "must be positive (a fraction of the diameter)");
+  // OpenMP team of the engine (1: serial, bit-reproducible; 0: all cores; it pays from ~1e4 particles
+  // with many contacts, ~1e5 dilute: README "OpenMP")
+  if (!c.at("threads").is_number_integer() || c.at("threads").get<int>() < 0 || c.at("threads").get<int>() > 256)
+    throw Error(fmt::format("contact.threads = {}: expected an integer in [0, 256] (0 = all cores)", c.at("threads").dump()));
   auto opt = [&](const char* key, double lo, bool lo_open, const char* what) {
     if (c.contains(key)) need(key, lo, inf, lo_open, what);
   };

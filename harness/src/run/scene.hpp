@@ -119,6 +119,7 @@ void set_models(E& e, const json& c) {
   using T = typename E::tangential_type;
   using R = typename E::rolling_type;
   const double en = c.at("e").get<double>();
+  e.threads = c.at("threads").get<int>();
   if constexpr (std::is_same_v<N, contact::Hooke>) {
     e.normal.k_n = c.at("k_n").get<double>();
     e.dashpot = LinearDashpot(e.normal, en);

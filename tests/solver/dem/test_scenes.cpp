@@ -40,6 +40,14 @@ TEST(Scenes, HomogeneousCoolingFollowsHaff) {
   EXPECT_GT(s["results"]["collisions"].get<double>(), 343.0);
 }
 
+// The same box on an OpenMP team of two (contact.threads): the same physics (statistically; the
+// pair order of the force sums differs) and the energy books close.
+TEST(Scenes, HomogeneousCoolingOnTwoThreadsFollowsHaff) {
+  const json s = run_checked({{"scene", "dem_hcs"}, {"n_particles", 343}, {"t_end_over_tau", 0.5},
+                              {"contact", {{"threads", 2}}}});
+  EXPECT_GT(s["results"]["collisions"].get<double>(), 343.0);
+}
+
 TEST(SceneConfig, UnknownKeyNamesItsPath) {
   try {
     resolve_scene({{"scene", "dem_wall_drop"}, {"contact", {{"k_nn", 1.0}}}});
@@ -98,7 +106,8 @@ TEST(Scenes, PouredDiscsPackNearRandomClosePacking2D) {
 
 TEST(SceneConfig, NonPhysicalContactValuesAreErrorsNamingTheKey) {
   for (const auto& [key, value] : std::vector<std::pair<std::string, double>>{
-           {"e", 0.0}, {"e", 1.5}, {"k_n", -1.0}, {"steps_per_contact", 0.0}, {"mu", -0.1}}) {
+           {"e", 0.0}, {"e", 1.5}, {"k_n", -1.0}, {"steps_per_contact", 0.0}, {"mu", -0.1}, {"threads", -1.0},
+           {"threads", 1.5}}) {
     try {
       run_scene(resolve_scene({{"scene", "dem_binary_collision"}, {"contact", {{key, value}}}}));
       ADD_FAILURE() << key << " = " << value << " accepted";
