@@ -290,8 +290,8 @@ bool run_tfm_bubbling_bed(Context& ctx, json& results, json& checks) {
                                      "means) and the residuals of the discrete budget (results."
                                      "momentum_budget_over_weight: the one-step lag of the mass fluxes in the flux "
                                      "convection, the viscous lag correction's second difference; 0.2-0.3 % "
-                                     "measured). Measured with the default flux convection: -0.4 % (30 x 200, statistics "
-                                     "1-4 s; -0.2 +- 0.5 % before the lag correction was capped for the near-empty "
+                                     "measured). Measured with the default flux convection: -0.2 +- 0.5 % (30 x 200, "
+                                     "statistics 1-4 s; the same with the lag correction capped on near-empty "
                                      "faces), -0.6 +- 0.5 % (quick 12 x 40, 0.5-1.5 s); before the viscous "
                                      "lag correction and with the plain convection +8.8 % and +8.3 %. 2 % = about two "
                                      "batch-means sigmas of the quick window plus the residuals",

@@ -91,19 +91,24 @@ void Grid2D::momentum_step(double dt) {
   // the correction leans on the damping of the implicit flux convection: with the plain (explicit)
   // convection the small bubbling box of test_grid2d_momentum.cpp went non-finite at 1.09 s. It is
   // therefore on with solids_flux_convection only; the plain form keeps the uncorrected viscous lag.
-  // The correction coefficient is capped, C = min(D, (a + D) / 2) (a = rho alpha c0, the face's own
-  // inertia): with C in [0, D] the roots of (a + D) z^2 - (a + D - lambda + C) z + C = 0 stay in the
-  // unit disc (Jury: p(1) = lambda >= 0, p(-1) = 2 (a + D + C) - lambda > 0, C < a + D), and the
-  // checkerboard mode is damped at least by |z|^2 = C / (a + D) <= 1/2. Uncapped, the near-empty
-  // faces (the dilute viscosity does not vanish with alpha_s, so D >> a there) kept their
-  // checkerboard noise almost undamped: the half-size bubbling bed on 24 x 80 took 24185 steps for
-  // 0.8 s instead of 1600 (the CFL on ~85 m/s face velocities) with alpha_s down to -2.5e-4, and
-  // 66966 steps for 1.5 s (3000 with the cap). Faces with D <= a keep the whole correction; where
-  // D >> a (near-empty faces, and dense frictional faces on fine grids: mu dt / (rho alpha d^2) ~ 3
-  // at 24 x 80) about half. Measured dp / weight: 24 x 80 (1.5 s, statistics 0.5-1.5 s) 1.009 (a cap
-  // C = min(D, a) instead: 1.106); 30 x 200 (statistics 1-4 s) see scene_tfm2d.cpp.
-  auto lagc = [&](double nb, const std::vector<double>& u, const std::vector<double>& um1, std::size_t F, double mass) {
-    return lag2 ? std::min(nb, 0.5 * (mass + nb)) * (u[F] - um1[F]) : 0.0;
+  // On near-empty faces (face alpha_s < 0.01) the correction is capped, C = min(D, (a + D) / 2) (a =
+  // rho alpha c0, the face's own inertia): with C in [0, D] the roots of (a + D) z^2 - (a + D - lambda
+  // + C) z + C = 0 stay in the unit disc (Jury: p(1) = lambda >= 0, p(-1) = 2 (a + D + C) - lambda > 0,
+  // C < a + D) and the checkerboard mode is damped at least by |z|^2 = C / (a + D) <= 1/2. Uncapped,
+  // those faces (the dilute viscosity does not vanish with alpha_s, so D >> a) kept their checkerboard
+  // noise almost undamped: the half-size bubbling bed on 24 x 80 took 66966 steps for 1.5 s instead of
+  // 3000 (the CFL on ~85 m/s face velocities) with alpha_s down to -4.8e-4. Their momentum is
+  // negligible, so the cap costs the budget nothing; the dense faces keep the whole correction (a
+  // cap there too, with D ~ 3 a on fine grids, left dp / weight +1.8 % in the 1 mm DEM-match bed:
+  // 1.018 vs 0.985 uncapped, 0.990 with the cap on near-empty faces only). Measured dp / weight with
+  // it: 30 x 200 0.998 (statistics 1-4 s), half-size 24 x 80 0.980 (0.5-1.5 s, 3044 steps), DEM-match
+  // quick 0.990.
+  constexpr double lag_alpha_full = 0.01;  // faces at or above it keep the whole correction
+  auto lagc = [&](double nb, const std::vector<double>& u, const std::vector<double>& um1, std::size_t F, double mass,
+                  double alpha) {
+    if (!lag2) return 0.0;
+    const double c = alpha >= lag_alpha_full ? nb : std::min(nb, 0.5 * (mass + nb));
+    return c * (u[F] - um1[F]);
   };
   // per y-face parts of the momentum budget (MomentumBudget2D): old-level inertia, and the
   // convection / viscous terms as (explicit part) - (implicit coefficient) x v_new
@@ -199,7 +204,7 @@ void Grid2D::momentum_step(double dt) {
         b_g += lap(ug_, mg, mg, mg, mg, dg);
         {
           double dummy = 0;
-          b_g += lagc(lap(ones_x, mg, mg, mg, mg, dummy), ug_, ug_m1_, F, rg * ag * c0);
+          b_g += lagc(lap(ones_x, mg, mg, mg, mg, dummy), ug_, ug_m1_, F, rg * ag * c0, 1.0);
         }
         auto corner = [&](int jj) {
           if (jj < 0 || jj >= ny) return 0.0;
@@ -209,7 +214,7 @@ void Grid2D::momentum_step(double dt) {
         b_s += lap(us_, mus_[cl], mus_[cr], corner(j - 1), corner(j), ds);
         {
           double dummy = 0;
-          b_s += lagc(lap(ones_x, mus_[cl], mus_[cr], corner(j - 1), corner(j), dummy), us_, us_m1_, F, rs * as * c0);
+          b_s += lagc(lap(ones_x, mus_[cl], mus_[cr], corner(j - 1), corner(j), dummy), us_, us_m1_, F, rs * as * c0, as);
         }
         if (mwalls && (j == 0 || j + 1 == ny)) {
           // the moving wall half a cell away: flux f mu (U_w - u) / dy, f = 2 no-slip, 0 free slip
@@ -312,7 +317,7 @@ void Grid2D::momentum_step(double dt) {
         {
           double dummy = 0;
           bv_gb[F] = lap(vg_, mg, mg, mg, mg, gas_wall, dg) +
-                     lagc(lap(ones_y, mg, mg, mg, mg, gas_wall, dummy), vg_, vg_m1_, F, rg * ag * c0);
+                     lagc(lap(ones_y, mg, mg, mg, mg, gas_wall, dummy), vg_, vg_m1_, F, rg * ag * c0, 1.0);
         }
         b_g += bv_gb[F];
         a_g += dg;
@@ -327,7 +332,7 @@ void Grid2D::momentum_step(double dt) {
             const double mw = i > 0 || per ? corner(i - 1) : mus_[cb], me = i + 1 < nx || per ? corner(i) : mus_[cb];
             double dummy = 0;
             bv_sb[F] = lap(vs_, mus_[cb], mus_[ct], mw, me, sol_wall, ds) +
-                       lagc(lap(ones_y, mus_[cb], mus_[ct], mw, me, sol_wall, dummy), vs_, vs_m1_, F, rs * as * c0);
+                       lagc(lap(ones_y, mus_[cb], mus_[ct], mw, me, sol_wall, dummy), vs_, vs_m1_, F, rs * as * c0, as);
           }
           b_s += bv_sb[F];
           a_s += ds;

@@ -2,8 +2,8 @@
 // (grid2d_momentum.cpp): the near-empty faces above the bed (dilute viscosity D >> their inertia a)
 // must not keep undamped checkerboard noise. Uncapped, the correction left |z|^2 = D / (a + D) ~ 1 for
 // that mode there: the CFL step collapsed on spurious face velocities (this bed: 8869 steps for
-// 0.8 s instead of 1600, alpha_s down to -9.6e-6). The cap C = min(D, (a + D) / 2) damps it by
-// |z|^2 <= 1/2: the step stays at dt_max and alpha_s >= 0 to round-off.
+// 0.8 s instead of 1600, alpha_s down to -9.6e-6). The cap C = min(D, (a + D) / 2) on faces with
+// alpha_s < 0.01 damps it by |z|^2 <= 1/2: the step stays at dt_max and alpha_s >= 0 to round-off.
 #include <gtest/gtest.h>
 
 #include "ktgf/harness/run.hpp"
