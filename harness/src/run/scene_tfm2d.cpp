@@ -266,18 +266,15 @@ bool run_tfm_bubbling_bed(Context& ctx, json& results, json& checks) {
     const tfm::MomentumBudget2D& b1 = g.momentum_budget_integral();
     const double T = g.time() - t_budget0, scale = sw.mean * s.width * T;
     json& mb = results["momentum_budget_over_weight"];
-    mb["gas_pressure"] = (b1.gas_pressure - budget0.gas_pressure) / scale;
-    mb["weight"] = (b1.weight - budget0.weight) / scale;
-    mb["solids_pressure"] = (b1.solids_pressure - budget0.solids_pressure) / scale;
-    mb["convection_gas"] = (b1.convection_gas - budget0.convection_gas) / scale;
-    mb["convection_solids"] = (b1.convection_solids - budget0.convection_solids) / scale;
-    mb["viscous_gas"] = (b1.viscous_gas - budget0.viscous_gas) / scale;
-    mb["viscous_solids"] = (b1.viscous_solids - budget0.viscous_solids) / scale;
-    mb["viscous_solids_bottom"] = (b1.viscous_solids_bottom - budget0.viscous_solids_bottom) / scale;
-    mb["viscous_solids_top"] = (b1.viscous_solids_top - budget0.viscous_solids_top) / scale;
-    mb["inertia"] = (b1.inertia - budget0.inertia) / scale;
-    mb["correction"] = (b1.correction - budget0.correction) / scale;
-    mb["momentum_rate"] = (b1.momentum - budget0.momentum) / scale;
+    using B = tfm::MomentumBudget2D;
+    const std::pair<const char*, double B::*> terms[] = {
+        {"gas_pressure", &B::gas_pressure},       {"weight", &B::weight},
+        {"solids_pressure", &B::solids_pressure}, {"convection_gas", &B::convection_gas},
+        {"convection_solids", &B::convection_solids}, {"viscous_gas", &B::viscous_gas},
+        {"viscous_solids", &B::viscous_solids},   {"viscous_solids_bottom", &B::viscous_solids_bottom},
+        {"viscous_solids_top", &B::viscous_solids_top}, {"inertia", &B::inertia},
+        {"correction", &B::correction},           {"momentum_rate", &B::momentum}};
+    for (const auto& [name, m] : terms) mb[name] = (b1.*m - budget0.*m) / scale;
     mb["definitions"] = "time integrals of the terms of tfm::MomentumBudget2D (grid2d.hpp) over the statistics "
                         "window / (T x width x mean weight per area); forces > 0 upward; inertia = sum of the terms";
   }

@@ -298,18 +298,7 @@ bool NeighbourList<D>::needs_rebuild(const Particles<D>& p, const Domain<D>& dom
                                      std::size_t hi) const noexcept {
   const std::size_t n = p.size();
   if (x0_[0].size() != n) return true;
-  if (!dom.sheared()) {
-    const double lim2 = 0.25 * skin_ * skin_;
-    for (std::size_t i = lo; i < hi; ++i) {
-      double d2 = 0;
-      for (int k = 0; k < D; ++k) {
-        const double d = p.x[k][i] - x0_[k][i];
-        d2 += d * d;
-      }
-      if (d2 > lim2) return true;
-    }
-    return false;
-  }
+  if (!dom.sheared()) return displaced_beyond_half_skin(p, lo, hi);
   const double gdt = (dom.le_shift_total - le_shift0_) / dom.length(1);  // shear_rate * time since build
   const double budget = 0.5 * (skin_ - std::abs(gdt) * cutoff_);
   if (budget <= 0) return true;
@@ -327,11 +316,9 @@ bool NeighbourList<D>::needs_rebuild(const Particles<D>& p, const Domain<D>& dom
 }
 
 template <int D>
-bool NeighbourList<D>::needs_rebuild(const Particles<D>& p) const noexcept {
-  const std::size_t n = p.size();
-  if (x0_[0].size() != n) return true;
+bool NeighbourList<D>::displaced_beyond_half_skin(const Particles<D>& p, std::size_t lo, std::size_t hi) const noexcept {
   const double lim2 = 0.25 * skin_ * skin_;
-  for (std::size_t i = 0; i < n; ++i) {
+  for (std::size_t i = lo; i < hi; ++i) {
     double d2 = 0;
     for (int k = 0; k < D; ++k) {
       const double d = p.x[k][i] - x0_[k][i];
@@ -340,6 +327,12 @@ bool NeighbourList<D>::needs_rebuild(const Particles<D>& p) const noexcept {
     if (d2 > lim2) return true;
   }
   return false;
+}
+
+template <int D>
+bool NeighbourList<D>::needs_rebuild(const Particles<D>& p) const noexcept {
+  if (x0_[0].size() != p.size()) return true;
+  return displaced_beyond_half_skin(p, 0, p.size());
 }
 
 template <int D>

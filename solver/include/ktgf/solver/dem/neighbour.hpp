@@ -51,6 +51,8 @@ class NeighbourList {
   std::size_t builds = 0;
 
  private:
+  /// Any particle in [lo, hi) moved more than skin/2 since the last build (no shear).
+  [[nodiscard]] bool displaced_beyond_half_skin(const Particles<D>& p, std::size_t lo, std::size_t hi) const noexcept;
   double skin_;
   double le_shift0_ = 0.0;  ///< dom.le_shift_total at the last build
   double cutoff_ = 0.0;     ///< 2 r_max + skin at the last build
