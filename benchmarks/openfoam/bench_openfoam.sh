@@ -7,6 +7,8 @@
 # OUT/openfoam_summary.json (wall and CPU time, steps, cells, cell-steps/s, pressure-drop and
 # bed-height statistics) via postprocess.py.
 #   usage: benchmarks/openfoam/bench_openfoam.sh [END_TIME=2] [OUT=reports/openfoam]
+#   env: KTGF_OF_STARTUP (s discarded, default 0.5), KTGF_OF_KEEP=DIR keeps the case there (to rerun
+#   postprocess.py on it), KTGF_OF_CASE=DIR postprocesses an existing case instead of running OpenFOAM.
 set -euo pipefail
 END_TIME=${1:-2}
 OUT=$(realpath -m "${2:-reports/openfoam}")
@@ -20,8 +22,13 @@ if ! command -v twoPhaseEulerFoam >/dev/null || [ ! -d "$TUT" ]; then
   fi
 fi
 export WM_PROJECT_DIR=${WM_PROJECT_DIR:-/usr/share/openfoam}  # Debian package: no bashrc needed
+if [ -n "${KTGF_OF_CASE:-}" ]; then
+  mkdir -p "$OUT"
+  KTGF_OF_STARTUP=${KTGF_OF_STARTUP:-0.5} python3 "$HERE/postprocess.py" "$KTGF_OF_CASE" "$END_TIME" "$OUT/openfoam_summary.json"
+  echo "wrote $OUT/openfoam_summary.json"; exit 0
+fi
 CASE=$(mktemp -d /tmp/ktgf_of_XXXXXX)
-trap 'rm -rf "$CASE"' EXIT
+trap 'if [ -n "${KTGF_OF_KEEP:-}" ]; then rm -rf "$KTGF_OF_KEEP"; mv "$CASE" "$KTGF_OF_KEEP"; else rm -rf "$CASE"; fi' EXIT
 cp -r "$TUT"/. "$CASE"/
 cd "$CASE"
 for f in 0/*.gz; do gunzip -f "$f"; done

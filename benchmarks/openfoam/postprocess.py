@@ -1,10 +1,11 @@
-#!/usr/bin/env python3
-"""Reduces a twoPhaseEulerFoam fluidisedBed run to the statistics the ktgf bubbling-bed scene writes:
-time-averaged lateral-mean solids-fraction profile, its RMS fluctuation, bed height (the height
-below which 95 % of the solids lie... see BED_FRACTION) mean and std, pressure drop mean, std and
-dominant frequency, and the cost (wall and CPU s, steps, cells, cell-steps/s).
+"""Reduces a twoPhaseEulerFoam fluidisedBed run to the statistics the ktgf bubbling-bed scene writes,
+with ktgf's definitions (bedstats.py = harness/src/run/bubbling_common.cpp): pressure drop (inlet minus
+outlet patch, resampled every SAMPLE_DT) mean, std, uncertainty and dominant frequency; bed height per
+frame at alpha_s = 0.1 (ktgf's) and below which 95 % of the solids lie; the time-mean profile, the
+per-cell RMS of alpha_s and the solids-weighted Theta in the bed (cells below the mean-profile bed
+height); the cost (wall and CPU s, steps, cells, cell-steps/s). Also writes OUT's directory
+openfoam_series.csv (t, pressure_drop) and openfoam_frames.csv (t, bed_height, bed_height_solids_fraction).
 usage: postprocess.py CASE END_TIME OUT.json"""
-import cmath
 import glob
 import json
 import math
@@ -12,9 +13,12 @@ import os
 import re
 import sys
 
+import bedstats as bs
+
 NX, NY, H, W = 30, 200, 1.0, 0.15
 STARTUP = float(os.environ.get("KTGF_OF_STARTUP", "0.5"))  # s discarded as start-up (bed expansion transient)
-BED_FRACTION = 0.95  # bed height: height below which this fraction of the solids volume lies
+SAMPLE_DT = 1e-3  # s, ktgf's tfm_bubbling_bed sample_dt
+DY = H / NY
 
 case, end_time, out = sys.argv[1], float(sys.argv[2]), sys.argv[3]
 
@@ -32,57 +36,36 @@ def read_internal(path):
     return [float(v) for v in vals]
 
 
-def profile(alpha):
+def rows_of(alpha):
     return [sum(alpha[j * NX:(j + 1) * NX]) / NX for j in range(NY)]
-
-
-def bed_height(prof):
-    dy = H / NY
-    total = sum(prof) * dy
-    acc = 0.0
-    for j, a in enumerate(prof):
-        if acc + a * dy >= BED_FRACTION * total:
-            return j * dy + (BED_FRACTION * total - acc) / a
-        acc += a * dy
-    return H
-
-
-def mean_std(xs):
-    m = sum(xs) / len(xs)
-    v = sum((x - m) ** 2 for x in xs) / max(len(xs) - 1, 1)
-    return m, math.sqrt(v)
-
-
-def dominant_frequency(ts, xs):
-    n = len(xs)
-    dt = (ts[-1] - ts[0]) / (n - 1)
-    m = sum(xs) / n
-    best, fbest = 0.0, 0.0
-    for k in range(1, n // 2):
-        s = sum((x - m) * cmath.exp(-2j * math.pi * k * i / n) for i, x in enumerate(xs))
-        if abs(s) > best:
-            best, fbest = abs(s), k / (n * dt)
-    return fbest
 
 
 times = sorted((float(os.path.basename(d)), d) for d in glob.glob(os.path.join(case, "[0-9]*"))
                if re.fullmatch(r"[0-9.eE+-]+", os.path.basename(d)) and float(os.path.basename(d)) > 0)
-frames = [(t, read_internal(os.path.join(d, "alpha.particles"))) for t, d in times if t >= STARTUP - 1e-9]
-profs = [profile(a) for _, a in frames]
-heights = [bed_height(p) for p in profs]
-mean_prof = [sum(p[j] for p in profs) / len(profs) for j in range(NY)] if profs else []
-rms_alpha = []
-if frames:
-    for j in range(NY):
-        acc = 0.0
-        cnt = 0
-        for _, a in frames:
-            for i in range(NX):
-                c = a[j * NX + i]
-                acc += c * c
-                cnt += 1
-        msq = acc / cnt
-        rms_alpha.append(math.sqrt(max(msq - mean_prof[j] ** 2, 0.0)))
+frames = [(t, read_internal(os.path.join(d, "alpha.particles")), read_internal(os.path.join(d, "Theta.particles")))
+          for t, d in times if t >= STARTUP - 1e-9]
+nc = NX * NY
+am, aq, swt, sw = [0.0] * nc, [0.0] * nc, [0.0] * nc, [0.0] * nc
+h_level, h_frac = [], []
+for _, a, th in frames:
+    r = rows_of(a)
+    h_level.append(bs.bed_height_level(r, DY))
+    h_frac.append(bs.bed_height_solids_fraction(r, DY))
+    for k in range(nc):
+        am[k] += a[k]
+        aq[k] += a[k] * a[k]
+        swt[k] += a[k] * th[k]
+        sw[k] += a[k]
+nf = max(len(frames), 1)
+mean = [x / nf for x in am]
+rms = [math.sqrt(max(q / nf - m * m, 0.0)) for q, m in zip(aq, mean)]
+mean_rows = rows_of(mean)
+h_mean = bs.bed_height_level(mean_rows, DY)
+bed = [k for k in range(nc) if (k // NX + 0.5) * DY < h_mean]
+profile = [{"y": (j + 0.5) * DY, "alpha_s_mean": mean_rows[j],
+            "alpha_s_rms": sum(rms[j * NX:(j + 1) * NX]) / NX,
+            "theta_mean": (sum(swt[j * NX:(j + 1) * NX]) / s) if (s := sum(sw[j * NX:(j + 1) * NX])) > 0 else 0.0}
+           for j in range(NY)]
 
 
 def read_series(name):
@@ -99,19 +82,27 @@ def read_series(name):
 
 ti, pin = read_series("pInlet")
 _, pout = read_series("pOutlet")
-dp = [(t, a - b) for t, a, b in zip(ti, pin, pout) if t >= STARTUP]
-dp_t = [t for t, _ in dp]
-dp_v = [v for _, v in dp]
-# Thin the series to ~1000 points for the DFT.
-stride = max(1, len(dp_v) // 1000)
+# resample every SAMPLE_DT after the start-up: the last solver step at or before each sample time
+dp_t, dp_v, i = [], [], 0
+ts = STARTUP
+while ts <= ti[-1] + 1e-12:
+    while i + 1 < len(ti) and ti[i + 1] <= ts + 1e-12:
+        i += 1
+    if ti[i] <= ts + 1e-12:
+        dp_t.append(ts)
+        dp_v.append(pin[i] - pout[i])
+    ts += SAMPLE_DT
 wall, user, sys_t = (float(x) for x in open(os.path.join(case, "time.txt")).read().split())
 steps = sum(1 for line in open(os.path.join(case, "log.solver")) if line.startswith("Time = "))
-rho_s, g, alpha0, h0 = 2500.0, 9.81, 0.55, 0.5
-weight = rho_s * g * alpha0 * h0  # Pa (gas weight neglected: rho_g/rho_s ~ 5e-4)
-dpm, dps = mean_std(dp_v) if dp_v else (float("nan"), float("nan"))
-hm, hs = mean_std(heights) if len(heights) > 1 else (float("nan"), float("nan"))
+rho_s, rho_g, g, alpha0, h0 = 2500.0, 1.16, 9.81, 0.55, 0.5  # the tutorial: g 9.81, air at 300 K, 1e5 Pa
+# the inlet and outlet patches bound the whole column: buoyant solids plus the gas column
+weight = (rho_s - rho_g) * g * alpha0 * h0 + rho_g * g * H
+dp = bs.series_summary(dp_v, SAMPLE_DT)
+frame_dt = (frames[-1][0] - frames[0][0]) / (len(frames) - 1) if len(frames) > 1 else 0.0
+hl = bs.series_summary(h_level, 0)
+hf = bs.series_summary(h_frac, 0)
 summary = {
-    "schema": "ktgf.openfoam_peer/1",
+    "schema": "ktgf.openfoam_peer/2",
     "solver": "OpenFOAM v1912 twoPhaseEulerFoam (Debian openfoam 1912.200626)",
     "case": "RAS/fluidisedBed tutorial, laminar gas, isothermal 300 K",
     "end_time_s": end_time,
@@ -121,13 +112,20 @@ summary = {
     "wall_s": wall,
     "cpu_s": user + sys_t,
     "cell_steps_per_s": NX * NY * steps / (user + sys_t),
-    "pressure_drop_pa": {"mean": dpm, "std": dps,
-                          "dominant_frequency_hz": dominant_frequency(dp_t[::stride], dp_v[::stride]) if len(dp_v) > 8 else None,
-                          "bed_weight_per_area_pa": weight, "samples": len(dp_v)},
-    "bed_height_m": {"mean": hm, "std": hs, "definition": f"height below which {BED_FRACTION:.0%} of the solids lie", "frames": len(heights)},
-    "profile_y_m": [(j + 0.5) * H / NY for j in range(NY)],
-    "alpha_s_mean_profile": mean_prof,
-    "alpha_s_rms_profile": rms_alpha,
+    "sample_dt_s": SAMPLE_DT,
+    "frame_dt_s": frame_dt,
+    "frames": len(frames),
+    "pressure_drop": dp,
+    "weight_per_area": weight,
+    "dp_over_weight": dp["mean"] / weight,
+    "bed_height": dict(hl, level_alpha_s=bs.LEVEL_ALPHA),
+    "bed_height_solids_fraction": dict(hf, fraction_of_solids=bs.SOLIDS_FRACTION),
+    "bed_height_of_mean_profile": h_mean,
+    "alpha_s_rms_in_bed": sum(rms[k] for k in bed) / max(len(bed), 1),
+    "theta_mean_in_bed": sum(swt[k] for k in bed) / s if (s := sum(sw[k] for k in bed)) > 0 else 0.0,
+    "profile_vs_height": profile,
+    "definitions": "ktgf's (harness/src/run/bubbling_common.cpp), via benchmarks/openfoam/bedstats.py; "
+                   "dp between the inlet and outlet patches (ktgf: between the bottom and top cell rows)",
 }
 def clean(x):
     """NaN (no samples) becomes null: the file stays valid JSON."""
@@ -144,3 +142,13 @@ tmp = out + ".tmp"
 with open(tmp, "w") as f:
     json.dump(clean(summary), f, indent=1, allow_nan=False)
 os.replace(tmp, out)
+odir = os.path.dirname(os.path.abspath(out))
+for name, header, rows in (("openfoam_series.csv", "t,pressure_drop", zip(dp_t, dp_v)),
+                           ("openfoam_frames.csv", "t,bed_height,bed_height_solids_fraction",
+                            zip([f[0] for f in frames], h_level, h_frac))):
+    path = os.path.join(odir, name)
+    with open(path + ".tmp", "w") as f:
+        f.write(header + "\n")
+        for r in rows:
+            f.write(",".join(f"{x:.10g}" for x in r) + "\n")
+    os.replace(path + ".tmp", path)

@@ -8,6 +8,10 @@
 
 namespace ktgf::harness::run::bubbling {
 
+namespace {
+constexpr double kSolidsFractionOfBed = 0.95;  // benchmarks/openfoam/postprocess.py BED_FRACTION
+}
+
 void add_shared_defaults(json& d) {
   d["g"] = 9.80665;
   d["bed_level_alpha"] = 0.1;
@@ -54,6 +58,19 @@ double bed_height(std::span<const double> row, double dy, double level) {
   return 0.0;
 }
 
+double bed_height_solids_fraction(std::span<const double> row, double dy, double fraction) {
+  double total = 0;
+  for (double a : row) total += a;
+  if (!(total > 0)) return 0.0;
+  const double target = fraction * total;
+  double acc = 0;
+  for (std::size_t j = 0; j < row.size(); ++j) {
+    if (row[j] > 0 && acc + row[j] >= target) return (double(j) + (target - acc) / row[j]) * dy;
+    acc += row[j];
+  }
+  return double(row.size()) * dy;
+}
+
 double weight_between_taps(std::span<const double> row, double dy, double rho_s, double rho_g, double g) {
   const std::size_t ny = row.size();
   double a = 0.5 * (row[0] + row[ny - 1]);
@@ -81,6 +98,10 @@ double BedStatistics::height_of(std::span<const double> alpha) const {
   return bed_height(row_means(alpha), dy_, level_);
 }
 
+double BedStatistics::height_solids_fraction_of(std::span<const double> alpha) const {
+  return bed_height_solids_fraction(row_means(alpha), dy_, kSolidsFractionOfBed);
+}
+
 double BedStatistics::theta_of(const BedSample& s) {
   double a = 0, b = 0;
   for (std::size_t k = 0; k < s.w.size(); ++k) a += s.w[k] * s.theta[k], b += s.w[k];
@@ -90,7 +111,9 @@ double BedStatistics::theta_of(const BedSample& s) {
 void BedStatistics::add(double, const BedSample& s) {
   dps_.push_back(s.dp);
   ws_.push_back(s.weight);
-  hs_.push_back(height_of(s.alpha));
+  const std::vector<double> rows = row_means(s.alpha);
+  hs_.push_back(bed_height(rows, dy_, level_));
+  h95_.push_back(bed_height_solids_fraction(rows, dy_, kSolidsFractionOfBed));
   ths_.push_back(theta_of(s));
   for (std::size_t k = 0; k < am_.size(); ++k) {
     const double a = s.alpha[k], w = s.w[k];
@@ -166,6 +189,8 @@ void BedStatistics::write(json& results, double sample_dt) const {
   results["dp_over_weight"] = sdp.mean / weight_stats().mean;
   results["bed_height"] = stats_json(height_stats());
   results["bed_height"]["level_alpha_s"] = level_;
+  results["bed_height_solids_fraction"] = stats_json(summarize(h95_, 0));
+  results["bed_height_solids_fraction"]["fraction_of_solids"] = kSolidsFractionOfBed;
   results["bed_height_of_mean_profile"] = h_mean;
   results["alpha_s_rms_in_bed"] = n_bed ? rms_bed / n_bed : 0.0;
   results["theta_mean_in_bed"] = w_bed > 0 ? t_bed / w_bed : 0.0;
@@ -178,6 +203,9 @@ void BedStatistics::write(json& results, double sample_dt) const {
       {"pressure_drop", "width-mean pressure of the bottom cell row minus the top row, every sample_dt"},
       {"bed_height", fmt::format("highest y where the width-mean alpha_s crosses {} going up, linear between row "
                                  "centres; the bed = cells below the mean-profile bed height", level_)},
+      {"bed_height_solids_fraction", fmt::format("height below which {} of the width-mean solids volume lies "
+                                                 "(solids uniform within a row; the OpenFOAM peer's definition)",
+                                                 kSolidsFractionOfBed)},
       {"theta_mean_in_bed", "within-cell granular temperature, solids-fraction weighted over the bed cells and the "
                             "samples (TFM: kinetic theta; CFD-DEM: particle-velocity variance about the cell mean / 3)"},
       {"theta_streaming_in_bed", "per cell the solids-weighted time variance of the cell-mean solids velocity, "

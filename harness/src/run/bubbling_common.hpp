@@ -12,6 +12,9 @@
 //    between row centres (the top row above the level: the column height); from each sample and
 //    from the time-mean profile (bed_height_of_mean_profile). The bed = cells whose centre lies
 //    below the mean-profile bed height.
+//  * bed_height_solids_fraction (OpenFOAM peer's definition, benchmarks/openfoam/postprocess.py): the
+//    height below which solids_fraction_of_bed (0.95) of the solids volume lies, the row's solids taken
+//    uniform over the row [j dy, (j + 1) dy]; per sample.
 //  * granular temperature, split as the issue asks:
 //      within-cell (pseudo-thermal) theta: TFM the kinetic theta of the cell; DEM the mass-weighted
 //      variance of the particle velocities about the cell mean /3 (cell-binned, same cell size);
@@ -43,6 +46,9 @@ json stats_json(const SeriesStats& x);
 
 /// Bed height from row means (see above) [m].
 double bed_height(std::span<const double> row_alpha, double dy, double level);
+/// Height below which `fraction` of the solids volume of the row means lies (rows of height dy,
+/// solids uniform within a row) [m]; 0 for an empty column.
+double bed_height_solids_fraction(std::span<const double> row_alpha, double dy, double fraction);
 /// Weight per area between the centres of the bottom and top rows [Pa].
 double weight_between_taps(std::span<const double> row_alpha, double dy, double rho_s, double rho_g, double g);
 
@@ -61,12 +67,14 @@ class BedStatistics {
   BedStatistics(int nx, int ny, double dx, double dy, double level, std::vector<double> probes);
   /// Bed height and weight of `alpha` (per cell) for this sample.
   [[nodiscard]] double height_of(std::span<const double> alpha) const;
+  /// The OpenFOAM peer's bed height (95 % of the solids below) of `alpha` (per cell) [m].
+  [[nodiscard]] double height_solids_fraction_of(std::span<const double> alpha) const;
   [[nodiscard]] std::vector<double> row_means(std::span<const double> alpha) const;
   /// w-weighted within-cell theta over all cells of one sample (the series column).
   [[nodiscard]] static double theta_of(const BedSample& s);
   void add(double t, const BedSample& s);
   [[nodiscard]] std::size_t samples() const { return n_; }
-  /// Writes pressure_drop, weight_per_area, bed_height, bed_height_of_mean_profile, profile_vs_height,
+  /// Writes pressure_drop, weight_per_area, bed_height, bed_height_solids_fraction, bed_height_of_mean_profile, profile_vs_height,
   /// lateral_profiles, lateral_profile_bed, alpha_s_rms_in_bed, theta_mean_in_bed,
   /// theta_streaming_in_bed, theta_solids_weighted (series stats), definitions.
   void write(json& results, double sample_dt) const;
@@ -79,7 +87,7 @@ class BedStatistics {
   double dx_, dy_, level_;
   std::vector<double> probes_;
   std::size_t n_ = 0;
-  std::vector<double> dps_, ws_, hs_, ths_;
+  std::vector<double> dps_, ws_, hs_, h95_, ths_;
   std::vector<double> am_, aq_, sw_, swt_, swu_, swv_, swu2_, swv2_;
 };
 

@@ -174,7 +174,7 @@ bool run_tfm_bubbling_bed(Context& ctx, json& results, json& checks) {
   auto dp = [&] { return g.row_pressure(0) - g.row_pressure(ny - 1); };
 
   ctx.series.columns = {"t", "pressure_drop", "weight_per_area", "bed_height", "mean_theta", "solids_mass_drift",
-                        "min_alpha_s", "max_alpha_s", "pressure_iterations"};
+                        "min_alpha_s", "max_alpha_s", "pressure_iterations", "bed_height_solids_fraction"};
   std::vector<double> th_unweighted(nc, 0.0);
   std::size_t nsamp = 0;
   double amin = 1, amax = 0, max_div = 0, worst_drift = 0;
@@ -193,7 +193,7 @@ bool run_tfm_bubbling_bed(Context& ctx, json& results, json& checks) {
     max_div = std::max(max_div, d.max_divergence);
     const double h = stats.height_of(g.alpha_s());
     ctx.series.row({g.time(), dp(), weight(), h, d.mean_theta, drift, d.min_alpha, d.max_alpha,
-                    double(d.pressure_iterations)});
+                    double(d.pressure_iterations), stats.height_solids_fraction_of(g.alpha_s())});
     if (!std::isfinite(dp()) || !std::isfinite(d.solids_mass) || !std::isfinite(d.max_alpha))
       throw Error(fmt::format("tfm_bubbling_bed: the solution became non-finite at t = {:.4g} s (reduce cfl or dt_max)",
                               g.time()));

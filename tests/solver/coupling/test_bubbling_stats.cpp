@@ -20,6 +20,17 @@ TEST(BubblingStats, BedHeightHandCalculation) {
   EXPECT_DOUBLE_EQ(bb::bed_height(std::vector<double>{0.05, 0.0}, 0.01, 0.1), 0.0);
 }
 
+// Hand calculation of the OpenFOAM peer's definition (postprocess.py): rows 0.5, 0.5, 0.3, 0 (dy = 1 cm)
+// hold 1.3 row-volumes; 95 % = 1.235 is reached in row 2, 0.235 / 0.3 of the way up it: 2.7833 cm.
+TEST(BubblingStats, BedHeightSolidsFractionHandCalculation) {
+  const std::vector<double> rows{0.5, 0.5, 0.3, 0.0};
+  EXPECT_NEAR(bb::bed_height_solids_fraction(rows, 0.01, 0.95), 0.01 * (2.0 + 0.235 / 0.3), 1e-15);
+  // uniform column: 95 % of its height; all solids in the bottom row: 95 % of that row; empty: 0
+  EXPECT_NEAR(bb::bed_height_solids_fraction(std::vector<double>(10, 0.4), 0.01, 0.95), 0.095, 1e-15);
+  EXPECT_NEAR(bb::bed_height_solids_fraction(std::vector<double>{0.6, 0.0, 0.0}, 0.01, 0.95), 0.0095, 1e-15);
+  EXPECT_DOUBLE_EQ(bb::bed_height_solids_fraction(std::vector<double>(3, 0.0), 0.01, 0.95), 0.0);
+}
+
 // Uniform alpha between the tap centres: (rho_s - rho_g) g alpha (ny - 1) dy + rho_g g (ny - 1) dy.
 TEST(BubblingStats, WeightBetweenTapsUniformColumn) {
   const std::vector<double> rows(10, 0.4);
