@@ -161,30 +161,9 @@ void Column::momentum_step(double dt) {
   std::vector<double> P(N), G(N);
   std::visit(
       [&](const auto& radial, const auto& kin, const auto& fric) {
-        using K = std::decay_t<decltype(kin)>;
-        using Fr = std::decay_t<decltype(fric)>;
         for (std::size_t k = 0; k < N; ++k) {
           const Dual<double> a{std::min(alpha_[k], a_cap), 1.0};
-          Dual<double> total{0.0, 0.0};
-          if constexpr (!std::is_same_v<K, None>) {
-            const Dual<double> g0 = radial(radial_distribution::Args<Dual<double>>{a, Dual<double>{s_.alpha_max, 0}});
-            kinetic::State<Dual<double>> st;
-            st.alpha_s = a;
-            st.rho_s = s_.rho_s;
-            st.d_p = s_.d_p;
-            st.theta = theta_[k];
-            st.e = s_.e;
-            st.g0 = g0;
-            st.alpha_max = s_.alpha_max;
-            total += kin(st);
-          }
-          if constexpr (!std::is_same_v<Fr, None>) {
-            frictional::Args<Dual<double>> fa;
-            fa.alpha_s = a;
-            fa.alpha_min = s_.alpha_min_friction;
-            fa.alpha_max = s_.alpha_max;
-            total += fric(fa);
-          }
+          const Dual<double> total = solids_pressure_with_slope(radial, kin, fric, s_, a, theta_[k]);
           P[k] = total.v;
           G[k] = std::max(total.d, 0.0);
         }

@@ -17,30 +17,10 @@ void Grid2D::closures_step() {
   const auto nc = alpha_.size();
   std::visit(
       [&](const auto& radial, const auto& kin, const auto& fric) {
-        using K = std::decay_t<decltype(kin)>;
-        using Fr = std::decay_t<decltype(fric)>;
         for (std::size_t c = 0; c < nc; ++c) {
           const double al = std::min(alpha_[c], a_cap);
           const Dual<double> a{std::max(al, s_.alpha_floor), 1.0};  // g0' diverges at 0
-          Dual<double> total{0.0, 0.0};
-          if constexpr (!std::is_same_v<K, None>) {
-            kinetic::State<Dual<double>> st;
-            st.alpha_s = a;
-            st.rho_s = s_.rho_s;
-            st.d_p = s_.d_p;
-            st.theta = theta_[c];
-            st.e = s_.e;
-            st.g0 = radial(radial_distribution::Args<Dual<double>>{a, Dual<double>{s_.alpha_max, 0}});
-            st.alpha_max = s_.alpha_max;
-            total += kin(st);
-          }
-          if constexpr (!std::is_same_v<Fr, None>) {
-            frictional::Args<Dual<double>> fa;
-            fa.alpha_s = a;
-            fa.alpha_min = s_.alpha_min_friction;
-            fa.alpha_max = s_.alpha_max;
-            total += fric(fa);
-          }
+          const Dual<double> total = solids_pressure_with_slope(radial, kin, fric, s_, a, theta_[c]);
           P_[c] = total.v;
           G_[c] = total.d > 0 ? total.d : 0.0;
         }

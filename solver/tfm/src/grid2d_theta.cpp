@@ -184,51 +184,37 @@ void Grid2D::theta_transport(double dt) {
             }
         },
         s_.closures.exchange);
-    // Johnson-Jackson wall energy flux q_w into the side-wall cells (per volume q_w / dx): slip
-    // generation lagged (u_sl = cell-centre u_s along the wall), collisional loss linearised
+    // Johnson-Jackson wall energy flux q_w into a wall cell (per volume q_w / h, h the cell size
+    // normal to the wall): slip generation lagged, collisional loss linearised
+    auto jj_wall_flux = [&](std::size_t c, double slip, double h) {
+      wall::Args<Dual<double>> w;
+      w.alpha_s = std::clamp(alpha_[c], 0.0, a_cap);
+      w.alpha_max = s_.alpha_max;
+      w.rho_s = s_.rho_s;
+      w.g0 = g0[c];
+      w.theta = Dual<double>{std::max(th[c], 0.0), 1.0};
+      w.slip_wall = slip;
+      w.specularity = s_.specularity;
+      w.e_w = s_.e_wall;
+      const Dual<double> gen = wall::JohnsonJacksonEnergyFlux{}(w);
+      wall::Args<Dual<double>> w0 = w;
+      w0.slip_wall = 0.0;
+      const Dual<double> loss = wall::JohnsonJacksonEnergyFlux{}(w0);  // <= 0
+      tsrc_[c] += (gen.v - loss.v) / h;
+      linearise(c, loss.v / h, loss.d / h, th[c]);
+    };
+    // side walls: u_sl = the cell-centre u_s along the wall
     if (s_.solids_johnson_jackson && !per)
       for (int j = 0; j < ny; ++j)
         for (int i : {0, nx - 1}) {
-          const std::size_t c = cell(i, j);
-          wall::Args<Dual<double>> w;
-          w.alpha_s = std::clamp(alpha_[c], 0.0, a_cap);
-          w.alpha_max = s_.alpha_max;
-          w.rho_s = s_.rho_s;
-          w.g0 = g0[c];
-          w.theta = Dual<double>{std::max(th[c], 0.0), 1.0};
-          w.slip_wall = std::abs(vc(vs_, i, j));
-          w.specularity = s_.specularity;
-          w.e_w = s_.e_wall;
-          const Dual<double> gen = wall::JohnsonJacksonEnergyFlux{}(w);
-          wall::Args<Dual<double>> w0 = w;
-          w0.slip_wall = 0.0;
-          const Dual<double> loss = wall::JohnsonJacksonEnergyFlux{}(w0);  // <= 0
-          tsrc_[c] += (gen.v - loss.v) / dx_;
-          linearise(c, loss.v / dx_, loss.d / dx_, th[c]);
+          jj_wall_flux(cell(i, j), std::abs(vc(vs_, i, j)), dx_);
           if (nx == 1) break;
         }
-    // the same on the moving bottom/top walls (moving_walls): slip u_s - U_w at the wall cell's
-    // centre, per volume q_w / dy
+    // moving bottom/top walls (moving_walls): slip u_s - U_w at the wall cell's centre
     if (s_.solids_johnson_jackson && s_.moving_walls)
       for (int i = 0; i < nx; ++i)
-        for (int j : {0, ny - 1}) {
-          const std::size_t c = cell(i, j);
-          wall::Args<Dual<double>> w;
-          w.alpha_s = std::clamp(alpha_[c], 0.0, a_cap);
-          w.alpha_max = s_.alpha_max;
-          w.rho_s = s_.rho_s;
-          w.g0 = g0[c];
-          w.theta = Dual<double>{std::max(th[c], 0.0), 1.0};
-          w.slip_wall = std::abs(uc(us_, i, j) - (j == 0 ? s_.u_wall_bottom : s_.u_wall_top));
-          w.specularity = s_.specularity;
-          w.e_w = s_.e_wall;
-          const Dual<double> gen = wall::JohnsonJacksonEnergyFlux{}(w);
-          wall::Args<Dual<double>> w0 = w;
-          w0.slip_wall = 0.0;
-          const Dual<double> loss = wall::JohnsonJacksonEnergyFlux{}(w0);  // <= 0
-          tsrc_[c] += (gen.v - loss.v) / dy_;
-          linearise(c, loss.v / dy_, loss.d / dy_, th[c]);
-        }
+        for (int j : {0, ny - 1})
+          jj_wall_flux(cell(i, j), std::abs(uc(us_, i, j) - (j == 0 ? s_.u_wall_bottom : s_.u_wall_top)), dy_);
     // compression work -p_s div u_s
     for (std::size_t c = 0; c < nc; ++c) {
       const double w = pi1[c] * dvu[c];

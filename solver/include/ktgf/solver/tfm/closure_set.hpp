@@ -4,6 +4,7 @@
 #pragma once
 #include <string>
 #include <string_view>
+#include <type_traits>
 #include <variant>
 
 #include "ktgf/dissipation/lun.hpp"
@@ -71,5 +72,34 @@ struct ClosureSet {
   FrictionPressureModel friction_pressure{frictional::JohnsonJacksonPressure{}};
   DissipationModel dissipation{dissipation::Lun{}};
 };
+
+/// Solids pressure p_s = kinetic + frictional [Pa] at the dual solids fraction `a` (derivative part 1):
+/// the derivative part is d p_s / d alpha_s, for the implicit fraction correction. `S` is the solver's
+/// setup (rho_s [kg m^-3], d_p [m], e, alpha_max, alpha_min_friction); theta [m^2 s^-2]. A `None` slot
+/// adds nothing. Shared by the 1D column and the 2D grid.
+template <class R, class K, class Fr, class S>
+Dual<double> solids_pressure_with_slope(const R& radial, const K& kin, const Fr& fric, const S& s, Dual<double> a,
+                                        double theta) {
+  Dual<double> total{0.0, 0.0};
+  if constexpr (!std::is_same_v<K, None>) {
+    kinetic::State<Dual<double>> st;
+    st.alpha_s = a;
+    st.rho_s = s.rho_s;
+    st.d_p = s.d_p;
+    st.theta = theta;
+    st.e = s.e;
+    st.g0 = radial(radial_distribution::Args<Dual<double>>{a, Dual<double>{s.alpha_max, 0}});
+    st.alpha_max = s.alpha_max;
+    total += kin(st);
+  }
+  if constexpr (!std::is_same_v<Fr, None>) {
+    frictional::Args<Dual<double>> fa;
+    fa.alpha_s = a;
+    fa.alpha_min = s.alpha_min_friction;
+    fa.alpha_max = s.alpha_max;
+    total += fric(fa);
+  }
+  return total;
+}
 
 }  // namespace ktgf::solver::tfm
