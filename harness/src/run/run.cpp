@@ -86,15 +86,20 @@ int cmd_run(const std::vector<std::string>& args, std::ostream& out, std::ostrea
     std::signal(SIGINT, old);
     write_outputs(out_dir, r);
     const auto& s = r.summary;
-    out << fmt::format("{}: {} in {:.2f} s ({:.3g} particle-steps/s){}\n", s["scene"].get<std::string>(),
-                       s["complete"].get<bool>() ? "complete" : "INTERRUPTED", s["run_time_s"].get<double>(),
-                       s["particle_steps_per_s"].get<double>(), "");
+    // a scene that stopped itself (e.g. a non-finite solution) says why in results.stopped_reason
+    const auto& res = s["results"];
+    const bool stopped = res.contains("stopped_reason") && res["stopped_reason"].is_string();
+    out << fmt::format("{}: {} in {:.2f} s ({:.3g} particle-steps/s)\n", s["scene"].get<std::string>(),
+                       s["complete"].get<bool>() ? "complete"
+                       : stopped                 ? "STOPPED: " + res["stopped_reason"].get<std::string>()
+                                                 : std::string("INTERRUPTED"),
+                       s["run_time_s"].get<double>(), s["particle_steps_per_s"].get<double>());
     for (const auto& c : s["checks"])
       out << fmt::format("  {:<4} {:<48} measured {:<12.6g} reference {:<12.6g} rel.err {:+.2e} (tol {:.1e})\n",
                          c["pass"].get<bool>() ? "ok" : "FAIL", c["name"].get<std::string>(), c["measured"].get<double>(),
                          c["reference"].get<double>(), c["rel_error"].get<double>(), c["tolerance"].get<double>());
     out << "  wrote " << (out_dir / "summary.json").string() << ", series.csv, checks.svg and series.svg\n";
-    if (!s["complete"].get<bool>()) return 130;
+    if (!s["complete"].get<bool>()) return stopped ? 1 : 130;
     return s["all_checks_pass"].get<bool>() ? 0 : 1;
   } catch (const std::exception& e) {
     err << "ktgf run: " << e.what() << "\n";

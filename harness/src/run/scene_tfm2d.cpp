@@ -183,6 +183,7 @@ bool run_tfm_bubbling_bed(Context& ctx, json& results, json& checks) {
   bool complete = true;
   tfm::MomentumBudget2D budget0{};
   double t_budget0 = -1;
+  double non_finite_t = -1;  // the time the solution became non-finite (< 0: it did not)
   for (int k = 1; g.time() < t_end - 1e-12; ++k) {
     g.run_until(std::min(t_end, every * k));
     const auto d = g.diagnostics();
@@ -194,9 +195,12 @@ bool run_tfm_bubbling_bed(Context& ctx, json& results, json& checks) {
     const double h = stats.height_of(g.alpha_s());
     ctx.series.row({g.time(), dp(), weight(), h, d.mean_theta, drift, d.min_alpha, d.max_alpha,
                     double(d.pressure_iterations), stats.height_solids_fraction_of(g.alpha_s())});
-    if (!std::isfinite(dp()) || !std::isfinite(d.solids_mass) || !std::isfinite(d.max_alpha))
-      throw Error(fmt::format("tfm_bubbling_bed: the solution became non-finite at t = {:.4g} s (reduce cfl or dt_max)",
-                              g.time()));
+    if (!std::isfinite(dp()) || !std::isfinite(d.solids_mass) || !std::isfinite(d.max_alpha)) {
+      // stop, keep what was measured (the series with this last row, the statistics so far)
+      non_finite_t = g.time();
+      complete = false;
+      break;
+    }
     if (g.time() >= t_stats - 1e-12) {
       if (t_budget0 < 0) budget0 = g.momentum_budget_integral(), t_budget0 = g.time();
       // cell-centred solids velocity (mean of the cell's two faces per direction)
@@ -240,7 +244,12 @@ bool run_tfm_bubbling_bed(Context& ctx, json& results, json& checks) {
   results["cell_steps_per_cpu_s"] = cpu > 0 ? double(cell_steps) / cpu : 0.0;
   results["mean_dt_s"] = g.steps() ? g.time() / double(g.steps()) : 0.0;
   results["solids_volume_per_area"] = alpha0 * h0;
-  if (!complete || nsamp < 4) return false;
+  if (non_finite_t >= 0) {
+    results["non_finite_at_s"] = non_finite_t;
+    results["stopped_reason"] = fmt::format("the solution became non-finite at t = {:.4g} s (reduce cfl or dt_max)",
+                                            non_finite_t);
+  }
+  if (nsamp < 4) return false;  // statistics need samples; an interrupted run keeps the ones it took
 
   stats.write(results, every);
   results["t_start_stats_s"] = t_stats;
@@ -307,7 +316,10 @@ bool run_tfm_bubbling_bed(Context& ctx, json& results, json& checks) {
   checks.push_back(check(fmt::format("bed expansion H/H0 within [{}, {}] (Taghipour et al. 2005 range)", lo, hi), ratio,
                          mid, 0.5 * (hi - lo) / mid,
                          "measured H/H0 of Geldart B glass beads at U = 0.2-0.5 m/s; the check is the range"));
-  return true;
+  if (non_finite_t >= 0)
+    checks.push_back(check("solution finite up to t_end (fraction of t_end reached)", non_finite_t / t_end, 1.0, 1e-12,
+                           "a run that becomes non-finite fails; its statistics above cover only the finite part"));
+  return complete;
 }
 
 }  // namespace
