@@ -229,14 +229,26 @@ bool run_bubbling(Context& ctx, json& results, json& checks) {
                         "volume_residual", "courant", "clipped_cells"};
   std::size_t nsamp = 0;
   bool complete = true;
+  double non_finite_t = -1;  // the time the gas became non-finite (< 0: it did not)
+  std::string stop_reason;   // the solver's message, when a step threw
   double max_cfl = 0;
   const double t0 = cpu_s();
   const double c0 = cpl->coupling_seconds;
   double next = every;
   while (e.time < t_end - 0.5 * cpl->dt_gas()) {
-    cpl->step();
+    // a gas that becomes non-finite (or whose pressure solve fails on it) stops the run; the series
+    // and the statistics taken so far are kept
+    try {
+      cpl->step();
+    } catch (const std::runtime_error& ex) {
+      stop_reason = ex.what();
+    }
     ctx.particle_steps += std::uint64_t(n) * std::uint64_t(opt.substeps);
-    if (!std::isfinite(gas.p[0])) throw Error("cfd_dem_bubbling_bed: the gas became non-finite (lower gas_dt)");
+    if (!stop_reason.empty() || !std::isfinite(gas.p[0])) {
+      non_finite_t = e.time;
+      complete = false;
+      break;
+    }
     max_cfl = std::max(max_cfl, gas.courant());
     if (e.time + 1e-12 < next) continue;
     next += every;
@@ -276,7 +288,12 @@ bool run_bubbling(Context& ctx, json& results, json& checks) {
   results["coupling_time_share_main_run"] = share_main;
   const double alpha_equiv = vs / (width * depth);  // solids volume per bed area [m]
   results["solids_volume_per_area"] = alpha_equiv;
-  if (!complete || nsamp < 8) return false;
+  if (non_finite_t >= 0) {
+    results["non_finite_at_s"] = non_finite_t;
+    results["stopped_reason"] = fmt::format("the gas became non-finite at t = {:.4g} s (lower gas_dt){}", non_finite_t,
+                                            stop_reason.empty() ? "" : ": " + stop_reason);
+  }
+  if (nsamp < 8) return false;  // statistics need samples; an interrupted run keeps the ones it took
 
   // ---- statistics (bubbling_common.hpp: the same definitions as tfm_bubbling_bed) ----
   stats.write(results, every);
@@ -354,6 +371,10 @@ bool run_bubbling(Context& ctx, json& results, json& checks) {
                                   : std::string("a bubbling bed at U / U_mf ~ 2 expands by 10-60 % over its packed "
                                                 "height (Kunii & Levenspiel 1991, ch. 6; the range)")));
 
+  if (non_finite_t >= 0)
+    checks.push_back(check("solution finite up to t_end (fraction of t_end reached)", non_finite_t / t_end, 1.0, 1e-12,
+                           "a run that becomes non-finite fails; its statistics above cover only the finite part"));
+  if (!complete) return false;  // no throughput runs from an unfinished (or non-finite) state
   // ---- throughput: coupling on and off from the final state, same number of steps ----
   {
     const int k = integer(cfg, "throughput_gas_steps", 1);

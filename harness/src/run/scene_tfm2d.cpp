@@ -184,8 +184,16 @@ bool run_tfm_bubbling_bed(Context& ctx, json& results, json& checks) {
   tfm::MomentumBudget2D budget0{};
   double t_budget0 = -1;
   double non_finite_t = -1;  // the time the solution became non-finite (< 0: it did not)
+  std::string stop_reason;   // the solver's message, when a step threw
   for (int k = 1; g.time() < t_end - 1e-12; ++k) {
-    g.run_until(std::min(t_end, every * k));
+    try {
+      g.run_until(std::min(t_end, every * k));
+    } catch (const std::runtime_error& ex) {  // e.g. a pressure solve that fails on a non-finite field
+      stop_reason = ex.what();
+      non_finite_t = g.time();
+      complete = false;
+      break;
+    }
     const auto d = g.diagnostics();
     const double drift = d.solids_mass / m0 - 1;
     worst_drift = std::max(worst_drift, std::abs(drift));
@@ -246,8 +254,8 @@ bool run_tfm_bubbling_bed(Context& ctx, json& results, json& checks) {
   results["solids_volume_per_area"] = alpha0 * h0;
   if (non_finite_t >= 0) {
     results["non_finite_at_s"] = non_finite_t;
-    results["stopped_reason"] = fmt::format("the solution became non-finite at t = {:.4g} s (reduce cfl or dt_max)",
-                                            non_finite_t);
+    results["stopped_reason"] = fmt::format("the solution became non-finite at t = {:.4g} s (reduce cfl or dt_max){}",
+                                            non_finite_t, stop_reason.empty() ? "" : ": " + stop_reason);
   }
   if (nsamp < 4) return false;  // statistics need samples; an interrupted run keeps the ones it took
 

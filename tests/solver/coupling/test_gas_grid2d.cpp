@@ -169,6 +169,23 @@ TEST(CfdDem2D, MomentumExchangeAndVolumeBalanceToRoundOff) {
   }
 }
 
+// A gas that blows up (a 20 m/s inlet at gas_dt 0.02 s: the pressure solve fails on a non-finite
+// field) stops the run with its reason and keeps the series and statistics; before, the exception
+// lost the whole run.
+TEST(Scenes, BubblingBedNonFiniteGasStopsAndKeepsOutput) {
+  const harness::RunOutput out = harness::run_scene(harness::resolve_scene(
+      {{"scene", "cfd_dem_bubbling_bed"}, {"n_particles", 600}, {"width", 0.015}, {"height", 0.06}, {"nx", 6},
+       {"ny", 24}, {"t_end", 0.3}, {"t_start_stats", 0.0}, {"contact", {{"k_n", 50.0}, {"steps_per_contact", 10.0}}},
+       {"throughput_gas_steps", 2}, {"probe_heights", {0.005}}, {"gas_dt", 0.02}, {"u_inlet", 20.0}}));
+  EXPECT_FALSE(out.summary["complete"].get<bool>());
+  const json& r = out.summary["results"];
+  ASSERT_TRUE(r.contains("stopped_reason"));
+  EXPECT_NE(r["stopped_reason"].get<std::string>().find("non-finite"), std::string::npos);
+  EXPECT_LT(r["non_finite_at_s"].get<double>(), 0.3);
+  EXPECT_FALSE(out.series_csv.empty());
+  EXPECT_FALSE(r.contains("throughput"));  // no throughput runs from a broken state
+}
+
 // The scene on a small bed: completes, the books close, dp within the scene's tolerance of the weight.
 TEST(Scenes, BubblingBedSmall) {
   const harness::RunOutput out = harness::run_scene(harness::resolve_scene(
