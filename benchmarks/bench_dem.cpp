@@ -4,8 +4,10 @@
 // skin 0.2 d: the same set-up as scripts/bench_lammps.sh. Reports particle-steps per second.
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
+#include <vector>
 
 #include "ktgf/contact_damping/contact_damping.hpp"
 #include "ktgf/solver/dem/engine.hpp"
@@ -17,8 +19,9 @@ namespace {
 
 using Hcs = Engine<3, ktgf::contact::Hooke>;
 
-void setup(Hcs& e, int side, double alpha, int threads = 1) {
+void setup(Hcs& e, int side, double alpha, int threads = 1, int sort_every = 0, bool shuffle = false) {
   e.threads = threads;  // 1: the single-core figure compared with LAMMPS
+  e.sort_every = sort_every;
   const double d = 1e-3, r = d / 2, rho = 2500, k = 1e5, en = 0.9;
   const std::size_t n = std::size_t(side) * side * side;
   const double l = std::cbrt(double(n) * Particles<3>::measure(r) / alpha), a = l / side;
@@ -32,6 +35,12 @@ void setup(Hcs& e, int side, double alpha, int threads = 1) {
   for (std::size_t i = 0; i < n; ++i) {
     Vec<3> x{(double(i % side) + 0.5) * a, (double((i / side) % side) + 0.5) * a, (double(i / (side * side)) + 0.5) * a};
     e.p.add(x, {g(rng), g(rng), g(rng)}, r, rho);
+  }
+  if (shuffle) {  // insertion order unrelated to space (as after long mixing)
+    std::vector<std::size_t> order(n);
+    for (std::size_t i = 0; i < n; ++i) order[i] = i;
+    std::shuffle(order.begin(), order.end(), rng);
+    e.p.permute(order);
   }
   e.normal.k_n = k;
   e.dashpot = LinearDashpot(e.normal, en);
@@ -57,6 +66,23 @@ void BM_HcsStep(benchmark::State& state) {
 
 // Scaling 10^3 .. 10^5 at alpha_s = 0.1, and the LAMMPS comparison sizes (22^3) at 0.1 and 0.3.
 BENCHMARK(BM_HcsStep)->Args({10, 10})->Args({22, 10})->Args({22, 30})->Args({47, 10})->Unit(benchmark::kMillisecond);
+
+// The spatial sort (Engine::sort_every): the lattice start is already in cell order, so the sort
+// matters when the particle order is unrelated to space: shuffled start, N = 22^3 and 47^3,
+// args (side, alpha_s %, sort_every; 0 = never sorted).
+void BM_HcsStepShuffled(benchmark::State& state) {
+  const int side = int(state.range(0));
+  const double alpha = double(state.range(1)) / 100.0;
+  Hcs e;
+  setup(e, side, alpha, 1, int(state.range(2)), true);
+  for (int s = 0; s < 200; ++s) e.step();
+  for (auto _ : state) e.step();
+  state.SetItemsProcessed(state.iterations() * std::int64_t(e.p.size()));
+  state.counters["sort_every"] = double(state.range(2));
+}
+BENCHMARK(BM_HcsStepShuffled)
+    ->Args({22, 30, 0})->Args({22, 30, 1})->Args({22, 30, 10})->Args({47, 10, 0})->Args({47, 10, 1})->Args({47, 10, 10})
+    ->Unit(benchmark::kMillisecond);
 
 // OpenMP: the same HCS step on 1 and 2 threads side by side, N = 10^3, 10^4, 10^5 (alpha_s = 0.1)
 // and 22^3 at alpha_s = 0.3. Wall-clock time (UseRealTime) with the process CPU time beside it

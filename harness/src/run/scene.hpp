@@ -120,6 +120,7 @@ void set_models(E& e, const json& c) {
   using R = typename E::rolling_type;
   const double en = c.at("e").get<double>();
   e.threads = c.at("threads").get<int>();
+  e.sort_every = c.value("sort_every", 0);
   if constexpr (std::is_same_v<N, contact::Hooke>) {
     e.normal.k_n = c.at("k_n").get<double>();
     e.dashpot = LinearDashpot(e.normal, en);

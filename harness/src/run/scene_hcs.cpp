@@ -243,6 +243,9 @@ bool run_hcs(Context& ctx, json& results, json& checks) {
 SceneKind hcs_scene() {
   json c = contact_defaults();
   c["k_n"] = 1.0e5;
+  // spatial sort every 10th neighbour rebuild (every ~2000 steps at alpha_s = 0.3): the lattice
+  // start is in cell order, the sort keeps it so as the gas mixes (README "LAMMPS")
+  c["sort_every"] = 10;
   json d = {{"dimension", 3},
             {"contact", c},
             {"n_particles", 1000},

@@ -42,6 +42,8 @@ void NeighbourList<D>::build(Particles<D>& p, const Domain<D>& dom, int threads)
         for (auto& xk : p.x[k]) xk = dom.wrap(k, xk);
   }
 
+  for (int k = 0; k < history_size; ++k)  // (a component switched on since the last build starts at 0)
+    if (uses_history(k) && history[std::size_t(k)].size() != first.size()) history[std::size_t(k)].assign(first.size(), 0.0);
   // Keep the non-zero history of the old list: the old pairs with history, bucketed by their
   // first (lower) index (counting sort; a lookup scans the few pairs of one particle).
   std::vector<std::uint32_t> old_start(n + 1, 0), old_q;
@@ -50,7 +52,7 @@ void NeighbourList<D>::build(Particles<D>& p, const Domain<D>& dom, int threads)
     std::size_t kept = 0;
     for (std::size_t q = 0; q < first.size(); ++q) {
       bool any = touching[q] != 0;
-      for (const auto& h : history) any = any || h[q] != 0.0;
+      for (int k = 0; k < history_size; ++k) any = any || (uses_history(k) && history[std::size_t(k)][q] != 0.0);
       if (any && first[q] < n) {
         keep[q] = 1;
         ++old_start[first[q] + 1];
@@ -155,7 +157,8 @@ void NeighbourList<D>::build(Particles<D>& p, const Domain<D>& dom, int threads)
     o.first.push_back(std::uint32_t(a));
     o.second.push_back(std::uint32_t(b));
     const std::size_t q = find_old(a, b);
-    for (std::size_t k = 0; k < history_size; ++k) o.history[k].push_back(q == std::size_t(-1) ? 0.0 : old_hist[k][q]);
+    for (std::size_t k = 0; k < history_size; ++k)
+      if (uses_history(int(k))) o.history[k].push_back(q == std::size_t(-1) ? 0.0 : old_hist[k][q]);
     o.touching.push_back(q == std::size_t(-1) ? 0 : old_touch[q]);
   };
 
@@ -286,6 +289,28 @@ void NeighbourList<D>::build(Particles<D>& p, const Domain<D>& dom, int threads)
   le_shift0_ = dom.le_shift_total;
   cutoff_ = 2 * rmax + skin_;
   ++builds;
+}
+
+template <int D>
+void NeighbourList<D>::renumber(const std::vector<std::uint32_t>& new_of_old) {
+  constexpr std::size_t hn = std::size_t(D + spin_dim<D>);  // the normal dashpot force: symmetric
+  for (std::size_t q = 0; q < first.size(); ++q) {
+    std::uint32_t a = new_of_old[first[q]], b = new_of_old[second[q]];
+    if (a > b) {
+      std::swap(a, b);
+      for (std::size_t k = 0; k < history_size; ++k)
+        if (k != hn && uses_history(int(k))) history[k][q] = -history[k][q];
+    }
+    first[q] = a;
+    second[q] = b;
+  }
+  std::vector<double> tmp;
+  for (auto& x0 : x0_) {
+    if (x0.size() != new_of_old.size()) continue;
+    tmp.resize(x0.size());
+    for (std::size_t i = 0; i < x0.size(); ++i) tmp[new_of_old[i]] = x0[i];
+    x0.swap(tmp);
+  }
 }
 
 template <int D>

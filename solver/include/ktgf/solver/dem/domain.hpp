@@ -49,24 +49,26 @@ struct Domain {
   /// than the skin before the next); a compare instead of a division in the pair loop.
   /// Returns the y image index s in {-1, 0, 1} used under Lees-Edwards (d += s (offset, L_y)):
   /// the partner's image velocity is then v + s shear_rate L_y e_x (0 without shear).
-  int minimum_image(Vec<D>& d) const noexcept {
-    int s = 0;
-    if (sheared()) {
-      const double ly = hi[1] - lo[1], lx = hi[0] - lo[0];
-      if (d[1] > 0.5 * ly) s = -1;
-      else if (d[1] < -0.5 * ly) s = 1;
-      d[1] += s * ly;
-      d[0] += s * le_offset;
-      d[0] -= lx * std::nearbyint(d[0] / lx);
-      for (int k = 2; k < D; ++k)
-        if (periodic[k]) {
-          const double l = hi[k] - lo[k];
-          if (d[k] > 0.5 * l) d[k] -= l;
-          else if (d[k] < -0.5 * l) d[k] += l;
-        }
-      return s;
-    }
+  [[gnu::always_inline]] int minimum_image(Vec<D>& d) const noexcept {
+    if (sheared()) return minimum_image_le(d);
     for (int k = 0; k < D; ++k)
+      if (periodic[k]) {
+        const double l = hi[k] - lo[k];
+        if (d[k] > 0.5 * l) d[k] -= l;
+        else if (d[k] < -0.5 * l) d[k] += l;
+      }
+    return 0;
+  }
+  /// minimum_image under Lees-Edwards shear (out of line: the pair loop inlines the plain case).
+  int minimum_image_le(Vec<D>& d) const noexcept {
+    int s = 0;
+    const double ly = hi[1] - lo[1], lx = hi[0] - lo[0];
+    if (d[1] > 0.5 * ly) s = -1;
+    else if (d[1] < -0.5 * ly) s = 1;
+    d[1] += s * ly;
+    d[0] += s * le_offset;
+    d[0] -= lx * std::nearbyint(d[0] / lx);
+    for (int k = 2; k < D; ++k)
       if (periodic[k]) {
         const double l = hi[k] - lo[k];
         if (d[k] > 0.5 * l) d[k] -= l;

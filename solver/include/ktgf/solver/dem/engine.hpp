@@ -57,6 +57,20 @@ class Engine {
   /// counts differ by the round-off of the force sums.
   int threads = 1;
   std::size_t parallel_min = 4096;
+  /// Spatial sort: at init() and at every sort_every-th neighbour-list rebuild the particles are
+  /// renumbered in the list's cell order (z-major, then y, then x), so that pair partners are
+  /// near in memory (as LAMMPS' atom_modify sort). Every per-particle array moves with them:
+  /// Particles (permute), the wall contact history and contact flags, the pair list and its
+  /// history (NeighbourList::renumber), and ids(). 0 (the default): never; the particle order
+  /// then stays the order of insertion. A scene that keeps its own per-particle data, or
+  /// addresses a particle by its index after init(), maps through ids() / slot_of() or leaves
+  /// this at 0. A sort changes the order of the force sums (round-off), not the physics.
+  int sort_every = 0;
+  std::uint64_t sorts = 0;  ///< spatial sorts done
+  /// The original index (slot at init()) of the particle now in slot s.
+  [[nodiscard]] const std::vector<std::uint32_t>& ids() const noexcept { return ids_; }
+  /// The slot now holding the particle that was in slot `original` at init().
+  [[nodiscard]] std::size_t slot_of(std::size_t original) const noexcept { return slot_[original]; }
   /// Wall time per phase of step() [s], accumulated while `profile` is set (for benchmarks).
   struct PhaseTimes {
     double integrate = 0;  ///< opening half kick, drift, rebuild test, force reset
@@ -89,7 +103,21 @@ class Engine {
     for (auto& h : wall_hist_)
       for (auto& c : h) c.assign(p.size(), 0.0);
     if constexpr (has_cohesion<Cohesion>) nl.reach = std::max(nl.reach, cohesion.s_cut);
+    // the pair history this contact model reads and writes (the others stay empty)
+    std::uint32_t used = 1u << HS;
+    for (int k = 0; k < D; ++k)
+      if constexpr (has_tangential<Tangential>) used |= (1u << k) | (1u << (HS + 1 + k));
+    for (int k = 0; k < S; ++k) {
+      if constexpr (rolling_has_spring<Rolling>) used |= 1u << (D + k);
+      if constexpr (has_rolling<Rolling>) used |= 1u << (HS + 1 + D + k);
+    }
+    nl.history_used = used;
+    ids_.resize(p.size());
+    slot_.resize(p.size());
+    for (std::size_t i = 0; i < p.size(); ++i) ids_[i] = slot_[i] = std::uint32_t(i);
+    builds_since_sort_ = 0;
     nl.build(p, dom);
+    if (sort_every > 0) sort_particles();
     compute_forces();
     update_kinetic();
   }
@@ -113,7 +141,13 @@ class Engine {
     bool rebuild = false;
     for (const auto& f : flags_) rebuild = rebuild || f.moved;
     const double t1 = profile ? now() : 0.0;
-    if (rebuild) nl.build(p, dom, nt);
+    if (rebuild) {
+      nl.build(p, dom, nt);
+      if (sort_every > 0 && ++builds_since_sort_ >= sort_every) {
+        builds_since_sort_ = 0;
+        sort_particles();
+      }
+    }
     const double t2 = profile ? now() : 0.0;
     compute_forces(0.5 * dt, true);  // and the closing half kick
     time += dt;
@@ -173,7 +207,54 @@ class Engine {
   static_assert(H == NeighbourList<D>::history_size);
   std::vector<std::array<std::vector<double>, H>> wall_hist_;  // [wall][component][particle]
   std::vector<std::vector<std::uint8_t>> wall_touch_;
+  // Every per-particle array of the engine is listed in sort_particles().
+  std::vector<std::uint32_t> ids_, slot_;  // original index of each slot, and its inverse
+  int builds_since_sort_ = 0;
 
+  /// Renumber the particles in the cell order of the list just built (see sort_every).
+  void sort_particles() {
+    ++sorts;
+    renumber(nl.cell_order());
+  }
+
+ public:
+  /// Renumber the particles between steps: slot s takes the particle from slot order[s] (any
+  /// permutation; the spatial sort passes the cell order). Every per-particle array of the
+  /// engine, the pair list and its history (NeighbourList::renumber) and ids() follow.
+  template <class Index>
+  void renumber(const std::vector<Index>& order) {
+    const std::size_t n = p.size();
+    if (order.size() != n) return;
+    bool identity = true;
+    for (std::size_t s = 0; s < n && identity; ++s) identity = std::size_t(order[s]) == s;
+    if (identity) return;
+    if (ids_.size() != n) {  // (before init)
+      ids_.resize(n);
+      slot_.resize(n);
+      for (std::size_t i = 0; i < n; ++i) ids_[i] = slot_[i] = std::uint32_t(i);
+    }
+    std::vector<std::uint32_t> new_of_old(n);
+    for (std::size_t s = 0; s < n; ++s) new_of_old[std::size_t(order[s])] = std::uint32_t(s);
+    p.permute(order);
+    std::vector<double> tmp(n);
+    for (auto& wh : wall_hist_)
+      for (auto& h : wh) {
+        for (std::size_t s = 0; s < n; ++s) tmp[s] = h[std::size_t(order[s])];
+        h.swap(tmp);
+      }
+    std::vector<std::uint8_t> tb(n);
+    for (auto& wt : wall_touch_) {
+      for (std::size_t s = 0; s < n; ++s) tb[s] = wt[std::size_t(order[s])];
+      wt.swap(tb);
+    }
+    std::vector<std::uint32_t> id(n);
+    for (std::size_t s = 0; s < n; ++s) id[s] = ids_[std::size_t(order[s])];
+    ids_.swap(id);
+    for (std::size_t s = 0; s < n; ++s) slot_[ids_[s]] = std::uint32_t(s);
+    nl.renumber(new_of_old);
+  }
+
+ private:
   /// What one thread adds up in a force evaluation (summed in thread order: deterministic).
   struct alignas(64) Tally {
     double elastic = 0, cohesive = 0, diss_normal = 0, diss_tangential = 0, diss_sliding = 0, diss_rolling = 0;
@@ -499,7 +580,8 @@ class Engine {
         tl.diss_rolling += rolling.energy(kr, t2) + 0.5 * dt * kr * pv.tho_wo;
       }
     }
-    for (int k = 0; k < H; ++k) hist[k][q] = 0.0;
+    for (int k = 0; k < H; ++k)
+      if (hist[k]) hist[k][q] = 0.0;  // (null: a pair history component this model does not use)
   }
 
   /// The books' view of the previous step of a contact with history slot q: old normal nn,
@@ -548,7 +630,7 @@ class Engine {
       wrel[k] = p.w[k][i] - p.w[k][j];
     }
     std::array<const double*, H> h;
-    for (int k = 0; k < H; ++k) h[k] = nl.history[k].data();
+    for (int k = 0; k < H; ++k) h[k] = nl.uses_history(k) ? nl.history[k].data() : nullptr;
     return prev_of(h.data(), q, nn, rs - dist, vlin, ws, wrel);
   }
   /// Particle i on a (fixed) wall, normal nv into the wall, approach speed vn.
@@ -562,6 +644,47 @@ class Engine {
       wrel[k] = p.w[k][i];
     }
     return prev_of(hist, i, nv, delta - vn * dt, vlin, ws, wrel);
+  }
+
+  /// The pairs [q0, q1): a cheap distance filter first (raw pointers hoisted out of the loop),
+  /// pair_force only for the pairs that touch, touched at the last step, or are within the
+  /// cohesion reach. The filter is conservative (a relative margin of 1e-9 on the squared
+  /// reach): pair_force makes the exact decision with the same arithmetic as before, so the
+  /// results are those of calling pair_force on every pair. Under Lees-Edwards every pair goes
+  /// to pair_force (the image shift there).
+  void pair_range(std::size_t q0, std::size_t q1, const Sink& out, Tally& tl) noexcept {
+    if (dom.sheared()) {
+      for (std::size_t q = q0; q < q1; ++q) pair_force(q, out, tl);
+      return;
+    }
+    const std::uint32_t* __restrict fi = nl.first.data();
+    const std::uint32_t* __restrict se = nl.second.data();
+    const std::uint8_t* __restrict touch = nl.touching.data();
+    const double* __restrict r = p.r.data();
+    std::array<const double*, D> x;
+    std::array<double, D> len{}, half{};
+    for (int k = 0; k < D; ++k) {
+      x[k] = p.x[k].data();
+      if (dom.periodic[k]) {
+        len[k] = dom.length(k);
+        half[k] = 0.5 * len[k];
+      }
+    }
+    double extra = 0;  // beyond contact: the cohesion reach
+    if constexpr (has_cohesion<Cohesion>) extra = cohesion.s_cut;
+    constexpr double margin = 1.0 + 1e-9;
+    for (std::size_t q = q0; q < q1; ++q) {
+      const std::size_t i = fi[q], j = se[q];
+      double d2 = 0;
+      for (int k = 0; k < D; ++k) {
+        double dk = x[k][j] - x[k][i];
+        // periodic axes: the minimum image as Domain::minimum_image (open axes: len = 0, none)
+        if (len[k] > 0) dk = dk > half[k] ? dk - len[k] : (dk < -half[k] ? dk + len[k] : dk);
+        d2 += dk * dk;
+      }
+      const double reach = r[i] + r[j] + extra;
+      if (touch[q] || d2 < reach * reach * margin) pair_force(q, out, tl);
+    }
   }
 
   void pair_force(std::size_t q, const Sink& out, Tally& tl) noexcept {
@@ -578,7 +701,7 @@ class Engine {
           for (int k = 0; k < D; ++k) vlin[k] = p.v[k][i] - p.v[k][j];
           if (s_le != 0) vlin[0] -= s_le * dom.le_velocity();
           std::array<double*, H> h;
-          for (int k = 0; k < H; ++k) h[k] = nl.history[k].data();
+          for (int k = 0; k < H; ++k) h[k] = nl.uses_history(k) ? nl.history[k].data() : nullptr;
           end_springs(h.data(), q, pair_prev(q, i, j, d, vlin, rs), p.r[i] * p.r[j] / rs, tangential, tl);
         }
       }
@@ -796,7 +919,7 @@ class Engine {
 #pragma omp barrier
       }
 #endif
-      for (std::size_t q = split(np, t, team_n), qe = split(np, t + 1, team_n); q < qe; ++q) pair_force(q, out, tl);
+      pair_range(split(np, t, team_n), split(np, t + 1, team_n), out, tl);
       if (profile) {
         add_cpu(t, 1, c0);
         c0 = thread_cpu_now();

@@ -46,6 +46,18 @@ class NeighbourList {
   /// D+S+1..2D+S, rolling 2D+S+1..2D+2S; see Engine::Dash).
   static constexpr int history_size = 2 * (D + spin_dim<D>) + 1;
   std::array<std::vector<double>, history_size> history;
+  /// Bit k set: history component k is used and carried over a rebuild (the engine clears the
+  /// bits of the terms its contact model has not: their arrays then stay empty). Default: all.
+  std::uint32_t history_used = (1u << history_size) - 1u;
+  [[nodiscard]] bool uses_history(int k) const noexcept { return (history_used >> k) & 1u; }
+  /// Renumber the particles: particle i is now new_of_old[i] (Engine's spatial sort, right after
+  /// a build). Each pair keeps first < second: a pair whose order flips has its oriented history
+  /// negated (springs and dashpot forces of i relative to j; the normal dashpot force, a scalar
+  /// of the pair, stays); the build positions follow the particles.
+  void renumber(const std::vector<std::uint32_t>& new_of_old);
+  /// The particles in cell order at the last build (old index of each new slot: a stable sort
+  /// by cell, z-major, then y, then x). Valid until the next build.
+  [[nodiscard]] const std::vector<std::size_t>& cell_order() const noexcept { return items_; }
   double reach = 0.0;  ///< extra reach beyond contact [m] (cohesion cut-off): pairs within r_i + r_j + reach + skin
   std::vector<std::uint8_t> touching;           ///< 1 while the pair is in contact (collision counting)
   std::size_t builds = 0;

@@ -20,6 +20,34 @@ struct Particles {
 
   [[nodiscard]] std::size_t size() const noexcept { return r.size(); }
 
+  /// Reorder every per-particle array: the particle in slot s is the one that was in slot
+  /// order[s] (a permutation of 0..size()-1). A new per-particle array must be added here
+  /// (the test Particles.PermuteMovesEveryArray counts the members).
+  template <class Index>
+  void permute(const std::vector<Index>& order) {
+    std::vector<double> tmp(order.size());
+    auto move = [&](std::vector<double>& a) {
+      for (std::size_t s = 0; s < order.size(); ++s) tmp[s] = a[std::size_t(order[s])];
+      a.swap(tmp);
+    };
+    for (int k = 0; k < D; ++k) {
+      move(x[k]);
+      move(v[k]);
+      move(f[k]);
+    }
+    for (int k = 0; k < S; ++k) {
+      move(w[k]);
+      move(t[k]);
+    }
+    move(r);
+    move(m);
+    move(inv_m);
+    move(inv_i);
+    std::vector<int> ty(order.size());
+    for (std::size_t s = 0; s < order.size(); ++s) ty[s] = type[std::size_t(order[s])];
+    type.swap(ty);
+  }
+
   /// Volume (3D) or area (2D) of a particle of radius `radius`.
   static constexpr double measure(double radius) noexcept {
     if constexpr (D == 3) return 4.0 / 3.0 * std::numbers::pi * radius * radius * radius;
