@@ -121,10 +121,18 @@ bool run_tfm_bubbling_bed(Context& ctx, json& results, json& checks) {
     s.pressure_solver = tfm::PressureSolver::mic0;
   else if (ps != "mg")
     throw Error(fmt::format("pressure_solver: '{}' is not one of mg (MG-PCG), mic0 (MIC(0)-PCG)", ps));
-  if (const auto sc = cfg.at("solids_convection").get<std::string>(); sc == "flux")
+  if (const auto sc = cfg.at("solids_convection").get<std::string>(); sc == "flux" || sc == "flux_implicit") {
     s.solids_flux_convection = true;
-  else if (sc != "plain")
-    throw Error(fmt::format("solids_convection: '{}' is not one of flux (upwind in the solids fluxes), plain", sc));
+    s.solids_flux_explicit = sc == "flux";
+  } else if (sc != "plain")
+    throw Error(fmt::format("solids_convection: '{}' is not one of flux (upwind in the solids fluxes, explicit "
+                            "conservative), flux_implicit (the same, implicit in the face's own velocity), plain",
+                            sc));
+  if (const auto sv = cfg.at("solids_viscous").get<std::string>(); sv == "implicit")
+    s.solids_viscous_implicit = true;
+  else if (sv != "lagged")
+    throw Error(fmt::format("solids_viscous: '{}' is not one of implicit (neighbours implicit, one face solve per "
+                            "face grid, incremental projection), lagged (neighbours explicit)", sv));
   if (s.alpha_min_friction >= s.alpha_max) throw Error("alpha_min_friction: must be < alpha_max");
   if (!(s.rho_s > s.rho_g)) throw Error("rho_s: must exceed rho_g");
   s.closures = closures_2d(cfg.at("closures"), cfg);
@@ -369,6 +377,7 @@ SceneKind tfm_bubbling_bed_scene() {
   // "flux" (grid2d_momentum.cpp): conservative (the momentum budget's convection telescopes to
   // 0.02 % of the weight); "plain" alpha_s u.grad u leaves +2.2 % (30 x 200) of non-conservation
   d["solids_convection"] = "flux";
+  d["solids_viscous"] = "lagged";
   d["t_end"] = 6.0;
   d["t_start_stats"] = 1.5;
   d["sample_dt"] = 1e-3;

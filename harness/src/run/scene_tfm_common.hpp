@@ -109,6 +109,16 @@ struct Meter {
   }
 };
 
+/// The 2D scenes' key solids_viscous: implicit (true: Grid2DSetup::solids_viscous_implicit) or lagged.
+inline bool solids_viscous_implicit_from(const json& cfg) {
+  const auto v = cfg.at("solids_viscous").get<std::string>();
+  if (v == "implicit") return true;
+  if (v != "lagged")
+    throw Error(fmt::format("solids_viscous: '{}' is not one of implicit (neighbours implicit, one face solve per "
+                            "face grid, incremental projection), lagged (neighbours explicit)", v));
+  return false;
+}
+
 inline double now_s() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }

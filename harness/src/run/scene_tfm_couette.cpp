@@ -102,6 +102,7 @@ tfm::Grid2DSetup couette_setup(const json& cfg) {
   s.theta_tol = 1e-12;
   s.theta_max_iter = 50;
   s.pressure_tol = 1e-12;
+  s.solids_viscous_implicit = solids_viscous_implicit_from(cfg);
   s.specularity = cfg.at("specularity").get<double>();
   s.e_wall = cfg.at("e_wall").get<double>();
   if (!(s.specularity > 0 && s.specularity <= 1)) throw Error("specularity: must be in (0, 1]");
@@ -314,6 +315,7 @@ SceneKind tfm_couette_scene() {
   d["alpha_s"] = {0.1, 0.3, 0.5};
   d["walls"] = {"no_slip", "johnson_jackson"};
   d["specularity"] = 0.5;
+  d["solids_viscous"] = "lagged";
   d["e_wall"] = 0.9;
   d["theta0_over_lun"] = 0.5;
   d["dt_shear"] = 0.04;

@@ -88,10 +88,27 @@
 //    smaller dt): errors 2-5x smaller but the 32 -> 64 orders still 0.44 (alpha_s), -0.17 (u_g).
 // Both vanish at a steady state (u^{n+1} = u^n), which is why the steady MMS converges, and both are
 // small where sigma and D dt / (rho_s alpha_s) are small (dt = cfl h / u in the beds).
+// The figures above are of the former forms: solids_convection = flux_implicit (the flux form
+// implicit in the face's own velocity) and solids_viscous = lagged. Since issue 5's fix,
+// solids_convection = flux is the explicit conservative upwind with the predicted control-volume
+// mass (grid2d_momentum.cpp), consistent at any fixed Courant number; solids_viscous = implicit
+// solves the solids viscous neighbours at the new level (grid2d_facesolve.cpp). Measured, courant
+// 0.4, t_end 0.3 s, errors (alpha_s, u_s, v_s, u_g, v_g, p, theta) and orders:
+//  - viscous = false, 16 / 32 / 64: flux_implicit at 64 0.012, 0.085, 0.10, 0.023, 0.017, 1.3e-4,
+//    0.028, orders 32 -> 64 -0.24, 0.07, -0.29, -0.77, -0.31, 0.41, -0.32 (stalls); flux at 64
+//    0.0083, 0.15, 0.092, 0.023, 0.013, 1.1e-4, 0.020, orders 0.74, 0.84, 1.02, 0.91, 1.00, 0.82,
+//    0.79 (converges; larger errors on the coarse grids, where the former form's extra inertia
+//    happened to help).
+//  - viscous on, 16 / 32 / 64: flux_implicit + lagged orders 32 -> 64 -0.40, -0.76, -0.55, -1.0,
+//    -0.48, 0.27, -0.49; flux + lagged (the default) 0.85, 1.14, 1.27, 1.20, 1.20, 0.90, 0.89.
+//  - viscous on, flux, 32 / 64 / 128: lagged 0.0134 / 0.0074 / 0.0036 (alpha_s), 0.20 / 0.093 /
+//    0.032 (u_s), orders 64 -> 128 1.06, 1.52, 1.40, 1.44, 1.36, 1.09, 1.08 (128: 240 steps, 54 s);
+//    implicit 0.0168 / 0.0117 / 0.0073, 0.30 / 0.18 / 0.11, orders 0.67, 0.74, 0.83, 0.78, 0.83,
+//    0.75, 0.66 (converging, larger errors: see grid2d_facesolve.cpp).
+// The test UnsteadyAtFixedCourant* (test_tfm_mms2d_full.cpp) runs the viscous = false ladder.
 //
-// Not covered here (open): the unsteady order of the full system (needs the lags above removed:
-// implicit neighbours, or sigma -> 0), moving walls, no-slip and Johnson-Jackson walls, the inlet,
-// BDF2, x-periodic boundaries, frictional viscosity.
+// Not covered here (open): moving walls, no-slip and Johnson-Jackson walls, the inlet, BDF2,
+// x-periodic boundaries, frictional viscosity.
 #include <fmt/format.h>
 
 #include <array>
@@ -364,10 +381,14 @@ tfm::Grid2DSetup setup_full(const json& cfg) {
   s.closures.exchange = tfm::select<tfm::ExchangeModel>("fluctuation_exchange", c.at("fluctuation_exchange").get<std::string>());
   s.closures.friction_viscosity = tfm::None{};
   s.convection = cfg.at("convection").get<bool>();
-  if (const auto sc = cfg.at("solids_convection").get<std::string>(); sc == "flux") s.solids_flux_convection = true;
-  else if (sc != "plain")
+  if (const auto sc = cfg.at("solids_convection").get<std::string>(); sc == "flux" || sc == "flux_implicit") {
+    s.solids_flux_convection = true;
+    s.solids_flux_explicit = sc == "flux";
+  } else if (sc != "plain")
     throw Error(fmt::format("solids_convection: '{}' is not one of plain (alpha_s u.grad u), flux (upwind in the "
-                            "solids fluxes)", sc));
+                            "solids fluxes, explicit conservative), flux_implicit (the same, implicit in the face's "
+                            "own velocity)", sc));
+  s.solids_viscous_implicit = solids_viscous_implicit_from(cfg);
   s.viscous = cfg.at("viscous").get<bool>();
   s.drag = cfg.at("drag").get<bool>();
   s.theta_mode = tfm::ThetaMode::transport;
@@ -614,6 +635,7 @@ SceneKind tfm_mms_2d_full_scene() {
   d["steady_tol"] = 2e-3;
   d["steady"] = true;
   d["solids_convection"] = "flux";
+  d["solids_viscous"] = "lagged";
   d["convection"] = true;
   d["viscous"] = true;
   d["drag"] = true;

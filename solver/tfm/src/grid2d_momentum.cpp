@@ -3,13 +3,16 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <utility>
 
 #include "grid2d_detail.hpp"
 #include "ktgf/solver/tfm/grid2d.hpp"
 
 namespace ktgf::solver::tfm {
 
+using detail::FluxConv;
 using detail::tvd;
+
 
 void Grid2D::momentum_step(double dt) {
   const int nx = s_.nx, ny = s_.ny;
@@ -42,7 +45,7 @@ void Grid2D::momentum_step(double dt) {
   // Face arrays (x-faces then y-faces): predictors, sensitivities, fractions.
   const std::size_t nxf = ug_.size(), nyf = vg_.size();
   // scratch buffers kept between steps (no allocation per step)
-  if (work_.size() < 48) work_.resize(48);
+  if (work_.size() < 64) work_.resize(64);
   int next_buf = 0;
   auto buf = [&](std::size_t n) -> std::vector<double>& {
     auto& v = work_[std::size_t(next_buf++)];
@@ -67,7 +70,50 @@ void Grid2D::momentum_step(double dt) {
   // 1-3 s): inertia - convection - d(momentum)/dt = +0.02 % of the weight at 15 x 100 (plain form:
   // +2.7 %; the 1D column's "own upstream flux" along the normal, as first written here: +0.6 %).
   // periodic_x: the fluxes and stencils wrap.
+  // Time level (issue 5; detail::FluxConv): the former form, implicit in the face's own velocity and
+  // explicit in the upstream ones (solids_flux_explicit = false, scene key flux_implicit), solves
+  // (1 + sigma) d_t u + u.grad u with sigma = Q dt / (alpha_s d) ~ the Courant number, so at a fixed
+  // Courant number it is neither explicit nor implicit upwind and the unsteady manufactured solution
+  // (tfm_mms_2d_full, steady = false, courant 0.4, viscous off) stops converging: 32 -> 64 orders
+  // -0.24 (alpha_s), 0.07 (u_s), -0.77 (u_g). The default is the explicit conservative upwind with
+  // the predicted control-volume mass, (M^{n+1} u^{n+1} - M^n u^n) / dt + out u^n - in u_up^n,
+  // M^{n+1} = M^n + dt (in - out): the mass change on the diagonal, the convection on the right;
+  // a convex combination of u^n and the upstream u^n while alpha_s / dt >= out (else, a near-empty
+  // face or a TVD overshoot, that face takes the former form). Same test: 0.74 / 0.84 / 1.02 / 0.91
+  // / 1.00 / 0.82 / 0.79 (alpha_s, u_s, v_s, u_g, v_g, p, theta); the steady state is the same.
   const bool flux_conv = s_.convection && s_.solids_flux_convection;
+  const bool flux_explicit = s_.solids_flux_explicit;
+  // solids_viscous_implicit: the solids viscous neighbours implicit (one 5-point solve per face
+  // grid, grid2d_facesolve.cpp) and the projection incremental (old pressure gradient in the
+  // predictor, the correction on the increment); the faces' rows are stored and eliminated after
+  // the solve
+  const bool vimp = visc && s_.solids_viscous_implicit;
+  const bool inc = vimp;
+  auto &rag_x = buf(nxf), &ras_x = buf(nxf), &rbg_x = buf(nxf), &rbs_x = buf(nxf), &rbe_x = buf(nxf),
+       &rfr_x = buf(nxf);
+  auto &rag_y = buf(nyf), &ras_y = buf(nyf), &rbg_y = buf(nyf), &rbs_y = buf(nyf), &rbe_y = buf(nyf),
+       &rfr_y = buf(nyf);
+  const int nxu = per ? nx : nx - 1;  // x-face unknowns per row
+  if (vimp) {
+    vx_.resize(nxu, ny);
+    vx_.periodic_x = per;
+    vy_.resize(nx, ny - 1);
+    vy_.periodic_x = per;
+    vfx_.resize(std::size_t(std::max(nxu, 0)) * NY);
+    vfy_.resize(NX * (NY - 1));
+  }
+  // incremental projection: the predictor's pressure pe = p^n + (dt / dt_prev) (p^n - p^{n-1})
+  // (linear extrapolation: the increment and so the splitting error of the local correction are
+  // O(dt^2); the first step of a run from p^n alone)
+  auto& pe = buf(nc);
+  if (inc) {
+    const bool ex = have_prev_ && p_m1_.size() == nc && dt_prev_ > 0;
+    const double w = ex ? dt / dt_prev_ : 0.0;
+    for (std::size_t c = 0; c < nc; ++c) pe[c] = ex ? p_[c] + w * (p_[c] - p_m1_[c]) : p_[c];
+    p_m1_ = p_;
+  }
+  auto kx = [&](int i, int j) { return std::size_t(i - i_first) + std::size_t(nxu) * std::size_t(j); };
+  auto ky = [&](int i, int j) { return std::size_t(i) + NX * std::size_t(j - 1); };
   auto &qx = buf(nxf), &qy = buf(nyf);
   const bool lag2 = flux_conv && have_prev_ && us_m1_.size() == nxf && vs_m1_.size() == nyf;
   auto &ones_x = buf(nxf), &ones_y = buf(nyf), &ug_n = buf(nxf), &us_n = buf(nxf), &vg_n = buf(nyf), &vs_n = buf(nyf);
@@ -102,7 +148,11 @@ void Grid2D::momentum_step(double dt) {
   // cap there too, with D ~ 3 a on fine grids, left dp / weight +1.8 % in the 1 mm DEM-match bed:
   // 1.018 vs 0.985 uncapped, 0.990 with the cap on near-empty faces only). Measured dp / weight with
   // it: 30 x 200 0.998 (statistics 1-4 s), half-size 24 x 80 0.980 (0.5-1.5 s, 3044 steps), DEM-match
-  // quick 0.990.
+  // quick 0.990. With the explicit conservative flux convection (above; the lag correction then no
+  // longer has the implicit convection's damping) the same beds still run: half-size 24 x 80 0.983
+  // in 3061 steps, 15 x 100 0.999, DEM-match at cfl 0.3 0.990, min alpha_s >= -2e-14.
+  // The lag correction leaves D dt^2 d_tt u (not vanishing at a fixed Courant number);
+  // solids_viscous_implicit removes the lag of the solids instead: grid2d_facesolve.cpp.
   constexpr double lag_alpha_full = 0.01;  // faces at or above it keep the whole correction
   auto lagc = [&](double nb, const std::vector<double>& u, const std::vector<double>& um1, std::size_t F, double mass,
                   double alpha) {
@@ -155,6 +205,10 @@ void Grid2D::momentum_step(double dt) {
       const double beta = 0.5 * (beta_[cl] + beta_[cr]);
       double a_g = rg * ag * c0 + beta, a_s = rs * as * c0 + beta;
       double b_g = rg * ag * told(ug_, ug_prev_, F), b_s = rs * as * told(us_, us_prev_, F) - (P_[cr] - P_[cl]) / dx_;
+      if (inc) {  // incremental projection: the old gas pressure gradient
+        const double gp = (pe[cr] - pe[cl]) / dx_;
+        b_g -= ag * gp, b_s -= as * gp;
+      }
       if (have_src) {
         if (!sr.gas_x.empty()) b_g += sr.gas_x[F];
         if (!sr.solids_x.empty()) b_s += sr.solids_x[F];
@@ -174,15 +228,14 @@ void Grid2D::momentum_step(double dt) {
         if (!flux_conv) b_s -= rs * as * conv(us_, vs_);
       }
       if (flux_conv) {
-        // implicit in u_f (inflow weights on the diagonal), explicit in the upstream velocities
-        double w = 0, wu = 0;
-        auto in = [&](double q, double d, double u_up) { const double c = std::max(q, 0.0) / d; w += c, wu += c * u_up; };
-        in(0.5 * (qx[xfw(i - 1, j)] + qx[F]), dx_, us_[xfw(i - 1, j)]);
-        in(-0.5 * (qx[xf(i + 1, j)] + qx[F]), dx_, us_[xf(i + 1, j)]);
-        if (j > 0) in(0.5 * (qy[yf(wc(i - 1), j)] + qy[yf(i, j)]), dy_, us_[xf(i, j - 1)]);
-        if (j + 1 < ny) in(-0.5 * (qy[yf(wc(i - 1), j + 1)] + qy[yf(i, j + 1)]), dy_, us_[xf(i, j + 1)]);
-        a_s += rs * w;
-        b_s += rs * wu;
+        FluxConv fc;
+        fc.in(0.5 * (qx[xfw(i - 1, j)] + qx[F]), dx_, us_[xfw(i - 1, j)]);
+        fc.in(-0.5 * (qx[xf(i + 1, j)] + qx[F]), dx_, us_[xf(i + 1, j)]);
+        if (j > 0) fc.in(0.5 * (qy[yf(wc(i - 1), j)] + qy[yf(i, j)]), dy_, us_[xf(i, j - 1)]);
+        if (j + 1 < ny) fc.in(-0.5 * (qy[yf(wc(i - 1), j + 1)] + qy[yf(i, j + 1)]), dy_, us_[xf(i, j + 1)]);
+        const auto [d, b] = fc.terms(as * c0, us_[F], flux_explicit);
+        a_s += rs * d;
+        b_s += rs * b;
       }
       if (visc) {
         // div(mu grad u): east/west cell viscosities, north/south corner means; top/bottom zero gradient
@@ -211,8 +264,14 @@ void Grid2D::momentum_step(double dt) {
           return 0.25 * (mus_[cell(wc(i - 1), jj)] + mus_[cell(i, jj)] +
                          mus_[cell(wc(i - 1), std::clamp(jj + 1, 0, ny - 1))] + mus_[cell(i, std::clamp(jj + 1, 0, ny - 1))]);
         };
-        b_s += lap(us_, mus_[cl], mus_[cr], corner(j - 1), corner(j), ds);
-        {
+        const double nb_s = lap(us_, mus_[cl], mus_[cr], corner(j - 1), corner(j), ds);
+        if (vimp) {  // the neighbours go to the face solve
+          const std::size_t k = kx(i, j);
+          vfx_[k] = F;
+          vx_.east[k] = i + 1 < nx || per ? mus_[cr] / (dx_ * dx_) : 0.0;
+          vx_.north[k] = j + 1 < ny ? corner(j) / (dy_ * dy_) : 0.0;
+        } else {
+          b_s += nb_s;
           double dummy = 0;
           b_s += lagc(lap(ones_x, mus_[cl], mus_[cr], corner(j - 1), corner(j), dummy), us_, us_m1_, F, rs * as * c0, as);
         }
@@ -236,8 +295,13 @@ void Grid2D::momentum_step(double dt) {
       auto line = [&](int k) { return A(wc(k), j); };
       const double asp = std::max(tvd(line, nx, i - 1, us_[F] > 0, per), 0.0);
       const double agp = 1.0 - std::max(tvd(line, nx, i - 1, ug_[F] > 0, per), 0.0);
+      agx[F] = agp, asx[F] = asp;
+      if (vimp) {
+        rag_x[F] = a_g, ras_x[F] = a_s, rbg_x[F] = b_g, rbs_x[F] = b_s, rbe_x[F] = beta, rfr_x[F] = as;
+        continue;
+      }
       const Face f = eliminate(ag, as, a_g, a_s, beta, b_g, b_s, agp, asp);
-      ugx[F] = f.ug, usx[F] = f.us, cgx[F] = f.cg, csx[F] = f.cs, cfx[F] = f.cf, agx[F] = agp, asx[F] = asp;
+      ugx[F] = f.ug, usx[F] = f.us, cgx[F] = f.cg, csx[F] = f.cs, cfx[F] = f.cf;
     }
 
   // ---- y-faces (internal j = 1..ny-1, and the top face j = ny for the gas) ------------------
@@ -251,6 +315,10 @@ void Grid2D::momentum_step(double dt) {
       double a_g = rg * ag * c0 + beta, a_s = rs * as * c0 + beta;
       double b_g = rg * ag * (told(vg_, vg_prev_, F) - s_.g);
       double b_s = rs * as * (told(vs_, vs_prev_, F) - s_.g) - (top ? 0.0 : (P_[ct] - P_[cb]) / dy_);
+      if (inc) {  // incremental projection: the old gas pressure gradient (top: p = 0 on the face)
+        const double gp = top ? (0.0 - pe[cb]) / (0.5 * dy_) : (pe[ct] - pe[cb]) / dy_;
+        b_g -= ag * gp, b_s -= top ? 0.0 : as * gp;
+      }
       bo_g[F] = rg * ag * told(vg_, vg_prev_, F);
       bo_s[F] = rs * as * told(vs_, vs_prev_, F);
       if (have_src) {
@@ -279,16 +347,16 @@ void Grid2D::momentum_step(double dt) {
       }
       if (flux_conv && !top) {
         {
-          double w = 0, wu = 0;
-          auto in = [&](double q, double d, double u_up) { const double c = std::max(q, 0.0) / d; w += c, wu += c * u_up; };
-          in(0.5 * (qy[yf(i, j - 1)] + qy[F]), dy_, vs_[yf(i, j - 1)]);
-          in(-0.5 * (qy[yf(i, j + 1)] + qy[F]), dy_, vs_[yf(i, j + 1)]);
-          if (i > 0 || per) in(0.5 * (qx[xf(i, j - 1)] + qx[xf(i, j)]), dx_, vs_[yf(wc(i - 1), j)]);
-          if (i + 1 < nx || per) in(-0.5 * (qx[xf(i + 1, j - 1)] + qx[xf(i + 1, j)]), dx_, vs_[yf(wc(i + 1), j)]);
-          a_s += rs * w;
-          b_s += rs * wu;
-          bc_sd[F] = rs * w;
-          bc_sb[F] = rs * wu;
+          FluxConv fc;
+          fc.in(0.5 * (qy[yf(i, j - 1)] + qy[F]), dy_, vs_[yf(i, j - 1)]);
+          fc.in(-0.5 * (qy[yf(i, j + 1)] + qy[F]), dy_, vs_[yf(i, j + 1)]);
+          if (i > 0 || per) fc.in(0.5 * (qx[xf(i, j - 1)] + qx[xf(i, j)]), dx_, vs_[yf(wc(i - 1), j)]);
+          if (i + 1 < nx || per) fc.in(-0.5 * (qx[xf(i + 1, j - 1)] + qx[xf(i + 1, j)]), dx_, vs_[yf(wc(i + 1), j)]);
+          const auto [d, b] = fc.terms(as * c0, vs_[F], flux_explicit);
+          a_s += rs * d;
+          b_s += rs * b;
+          bc_sd[F] = rs * d;
+          bc_sb[F] = rs * b;
         }
       }
       if (visc) {
@@ -331,8 +399,16 @@ void Grid2D::momentum_step(double dt) {
           {
             const double mw = i > 0 || per ? corner(i - 1) : mus_[cb], me = i + 1 < nx || per ? corner(i) : mus_[cb];
             double dummy = 0;
-            bv_sb[F] = lap(vs_, mus_[cb], mus_[ct], mw, me, sol_wall, ds) +
-                       lagc(lap(ones_y, mus_[cb], mus_[ct], mw, me, sol_wall, dummy), vs_, vs_m1_, F, rs * as * c0, as);
+            const double nb_s = lap(vs_, mus_[cb], mus_[ct], mw, me, sol_wall, ds);
+            if (vimp) {  // the neighbours go to the face solve (bv_sb: their sum, after it)
+              const std::size_t k = ky(i, j);
+              vfy_[k] = F;
+              vy_.north[k] = j + 1 < ny ? mus_[ct] / (dy_ * dy_) : 0.0;
+              vy_.east[k] = i + 1 < nx || per ? me / (dx_ * dx_) : 0.0;
+              bv_sb[F] = 0.0;
+            } else
+              bv_sb[F] = nb_s +
+                         lagc(lap(ones_y, mus_[cb], mus_[ct], mw, me, sol_wall, dummy), vs_, vs_m1_, F, rs * as * c0, as);
           }
           b_s += bv_sb[F];
           a_s += ds;
@@ -355,9 +431,35 @@ void Grid2D::momentum_step(double dt) {
       auto line = [&](int k) { return A(i, k); };
       const double asp = std::max(tvd(line, ny, j - 1, vs_[F] > 0), 0.0);
       const double agp = 1.0 - std::max(tvd(line, ny, j - 1, vg_[F] > 0), 0.0);
+      agy[F] = agp, asy[F] = asp;
+      if (vimp) {
+        rag_y[F] = a_g, ras_y[F] = a_s, rbg_y[F] = b_g, rbs_y[F] = b_s, rbe_y[F] = beta, rfr_y[F] = as;
+        continue;
+      }
       const Face f = eliminate(ag, as, a_g, a_s, beta, b_g, b_s, agp, asp);
-      ugy[F] = f.ug, usy[F] = f.us, cgy[F] = f.cg, csy[F] = f.cs, cfy[F] = f.cf, agy[F] = agp, asy[F] = asp;
+      ugy[F] = f.ug, usy[F] = f.us, cgy[F] = f.cg, csy[F] = f.cs, cfy[F] = f.cf;
     }
+
+  if (vimp) {
+    // ---- the implicit solids viscous solves (grid2d_facesolve.cpp), then each face's elimination
+    auto &nbx = buf(nxf), &nby = buf(nyf);
+    last_v_iter_ = detail::solve_face_viscous(vx_, vpcg_, vfx_, {rag_x, ras_x, rbg_x, rbe_x}, rbs_x, us_, vrhs_,
+                                              vsol_, vax_, nbx);
+    last_v_iter_ += detail::solve_face_viscous(vy_, vpcg_, vfy_, {rag_y, ras_y, rbg_y, rbe_y}, rbs_y, vs_, vrhs_,
+                                               vsol_, vax_, nby);
+    for (const std::size_t F : vfx_) {
+      const double as = rfr_x[F];
+      const Face f = eliminate(1.0 - as, as, rag_x[F], ras_x[F], rbe_x[F], rbg_x[F], rbs_x[F], agx[F], asx[F]);
+      ugx[F] = f.ug, usx[F] = f.us, cgx[F] = f.cg, csx[F] = f.cs, cfx[F] = f.cf;
+    }
+    for (const std::size_t F : vfy_) {
+      const double as = rfr_y[F];
+      const Face f = eliminate(1.0 - as, as, rag_y[F], ras_y[F], rbe_y[F], rbg_y[F], rbs_y[F], agy[F], asy[F]);
+      ugy[F] = f.ug, usy[F] = f.us, cgy[F] = f.cg, csy[F] = f.cs, cfy[F] = f.cf;
+      bv_sb[F] = nby[F];
+    }
+  } else
+    last_v_iter_ = 0;
 
   auto spd_solve = [this](const Stencil5& a, const std::vector<double>& b, std::vector<double>& x, double tol,
                           int max_iter, double abs_floor) {
@@ -400,13 +502,16 @@ void Grid2D::momentum_step(double dt) {
     }
   for (int i = 0; i < nx; ++i) rhs[cell(i, 0)] += U * dx_;  // inlet gas flux
   // absolute floor of the residual scale: the inlet volume flux per cell (round-off of a quiet box)
-  last_p_iter_ = spd_solve(pa_, rhs, p_, s_.pressure_tol, 5000, std::max(U, 1e-3) * dx_ * std::sqrt(double(nc)));
+  // incremental (vimp): the unknown is the increment p^{n+1} - p^n, from zero
+  auto& dpv = buf(nc);
+  std::vector<double>& pp = inc ? dpv : p_;
+  last_p_iter_ = spd_solve(pa_, rhs, pp, s_.pressure_tol, 5000, std::max(U, 1e-3) * dx_ * std::sqrt(double(nc)));
 
   // ---- velocities from the pressure ---------------------------------------------------------
   for (int j = 0; j < ny; ++j)
     for (int i = i_first; i < nx; ++i) {
       const std::size_t F = xf(i, j);
-      const double g = (p_[cell(i, j)] - p_[cell(wc(i - 1), j)]) / dx_;
+      const double g = (pp[cell(i, j)] - pp[cell(wc(i - 1), j)]) / dx_;
       ug_[F] = ugx[F] - cgx[F] * g;
       us_[F] = usx[F] - csx[F] * g;
     }
@@ -414,14 +519,16 @@ void Grid2D::momentum_step(double dt) {
     for (int i = 0; i < nx; ++i) {
       const std::size_t F = yf(i, j);
       if (j == ny) {
-        vg_[F] = ugy[F] - cgy[F] * (0.0 - p_[cell(i, ny - 1)]) / (0.5 * dy_);
+        vg_[F] = ugy[F] - cgy[F] * (0.0 - pp[cell(i, ny - 1)]) / (0.5 * dy_);
         vs_[F] = 0.0;
         continue;
       }
-      const double g = (p_[cell(i, j)] - p_[cell(i, j - 1)]) / dy_;
+      const double g = (pp[cell(i, j)] - pp[cell(i, j - 1)]) / dy_;
       vg_[F] = ugy[F] - cgy[F] * g;
       vs_[F] = usy[F] - csy[F] * g;
     }
+  if (inc)
+    for (std::size_t c = 0; c < nc; ++c) p_[c] = pe[c] + dpv[c];
   for (int i = 0; i < nx; ++i) {
     vg_[yf(i, 0)] = U / (1.0 - alpha_[cell(i, 0)]);
     vs_[yf(i, 0)] = 0.0;

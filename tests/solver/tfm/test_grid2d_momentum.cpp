@@ -11,6 +11,7 @@
 // These tests measure the two residuals directly (the budget's terms), and dp against the weight.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "ktgf/solver/tfm/grid2d.hpp"
@@ -116,4 +117,53 @@ TEST(TfmGrid2DMomentum, PlainFormWithoutTheLagCorrectionIsNotConservative) {
   EXPECT_GT(std::abs(nonconservation), 1e-2) << nonconservation;
   EXPECT_GT(std::abs(viscous), 1e-2) << viscous;
   EXPECT_GT(w.dp_mean / w.weight * 0.05, 1.03) << w.dp_mean / (w.weight / 0.05);
+}
+
+TEST(TfmGrid2DMomentum, ImplicitSolidsViscousRemovesThePseudoMass) {
+  // solids_viscous_implicit: the solids viscous neighbours solved implicitly (grid2d_facesolve.cpp),
+  // so a pair of faces exchanges mu (u_n - u_f) at one time level and the viscous forces sum to the
+  // boundary stresses: with the plain convection (no lag correction) the residual that the test
+  // above finds (> 1e-2 of the weight) is gone, and the incremental projection keeps the budget
+  // identity and dp = weight
+  for (const bool flux : {false, true}) {
+    Grid2DSetup s;
+    s.nx = 10;
+    s.ny = 40;
+    s.width = 0.05;
+    s.height = 0.2;
+    s.u_inlet = 0.3;
+    s.solids_flux_convection = flux;
+    s.solids_viscous_implicit = true;
+    Grid2D g(s);
+    std::vector<double> a(std::size_t(s.nx * s.ny), 0.0);
+    for (int j = 0; j < 20; ++j)
+      for (int i = 0; i < s.nx; ++i) a[g.cell(i, j)] = 0.55 - 0.01 * ((i * 7 + j * 3) % 5);
+    g.initialise(a, 1e-4);
+    g.run_until(0.3);
+    const MomentumBudget2D b0 = g.momentum_budget_integral();
+    double dp = 0;
+    int n = 0;
+    for (int k = 1; g.time() < 1.5 - 1e-12; ++k) {
+      g.run_until(std::min(1.5, 0.3 + 0.002 * k));
+      dp += g.row_pressure(0) - g.row_pressure(s.ny - 1);
+      ++n;
+      ASSERT_GT(g.diagnostics().viscous_iterations, 0);
+    }
+    const MomentumBudget2D& b1 = g.momentum_budget_integral();
+    auto d = [&](double MomentumBudget2D::*m) { return b1.*m - b0.*m; };
+    const double W = -d(&MomentumBudget2D::weight);
+    EXPECT_NEAR(d(&MomentumBudget2D::inertia),
+                d(&MomentumBudget2D::gas_pressure) - W + d(&MomentumBudget2D::solids_pressure) +
+                    d(&MomentumBudget2D::convection_gas) + d(&MomentumBudget2D::convection_solids) +
+                    d(&MomentumBudget2D::viscous_gas) + d(&MomentumBudget2D::viscous_solids) +
+                    d(&MomentumBudget2D::correction),
+                1e-12 * W);
+    const double viscous = (d(&MomentumBudget2D::viscous_solids) + d(&MomentumBudget2D::viscous_gas)) / W;
+    EXPECT_LT(std::abs(viscous), 2e-3) << "flux " << flux << ": " << viscous;
+    // dp = weight with the conservative flux form (the plain form keeps its convective residual)
+    if (flux) {
+      EXPECT_NEAR(dp / n / (W / 1.2 / 0.05), 1.0, 0.02);
+    }
+    EXPECT_GE(g.diagnostics().min_alpha, -1e-6);
+  }
 }

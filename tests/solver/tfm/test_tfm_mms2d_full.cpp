@@ -4,6 +4,7 @@
 // round-off.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -40,3 +41,39 @@ void expect_first_order(const std::string& solids_convection) {
 TEST(TfmMms2dFull, EveryFieldConvergesAtFirstOrderFluxConvection) { expect_first_order("flux"); }
 
 TEST(TfmMms2dFull, EveryFieldConvergesAtFirstOrderPlainConvection) { expect_first_order("plain"); }
+
+namespace {
+
+/// The unsteady manufactured run at a fixed Courant number (dt = 0.4 h / u_ref, t = 0.3 s, viscous
+/// stresses off: the convection alone) on 16 / 32 / 64: the observed orders of 32 -> 64.
+json unsteady_orders(const std::string& solids_convection) {
+  const auto out = harness::run_scene(harness::resolve_scene({{"scene", "tfm_mms_2d_full"},
+                                                              {"grid_ladder", {16, 32, 64}},
+                                                              {"solids_convection", solids_convection},
+                                                              {"steady", false},
+                                                              {"viscous", false},
+                                                              {"t_end", 0.3},
+                                                              {"u_ref", 0.1},
+                                                              {"courant", 0.4}}));
+  EXPECT_TRUE(out.summary["complete"].get<bool>());
+  return out.summary["results"]["observed_orders"];
+}
+
+}  // namespace
+
+TEST(TfmMms2dFull, UnsteadyAtFixedCourantConvergesWithTheExplicitConservativeFluxForm) {
+  // explicit conservative upwind with the predicted control-volume mass: consistent at any fixed
+  // Courant number (measured 32 -> 64: 0.74 / 0.84 / 1.02 / 0.91 / 1.00 / 0.82 / 0.79)
+  const json o = unsteady_orders("flux");
+  for (const char* f : {"alpha_s", "u_s", "v_s", "u_g", "v_g", "p", "theta"}) EXPECT_GT(o[f][1].get<double>(), 0.6) << f;
+}
+
+TEST(TfmMms2dFull, UnsteadyAtFixedCourantStallsWithTheImplicitOwnFluxForm) {
+  // the former form, implicit in the face's own velocity and explicit upstream: pseudo-inertia
+  // sigma = Q dt / (alpha d) ~ the Courant number, so the errors stop falling (measured 32 -> 64:
+  // alpha_s -0.24, u_g -0.77, theta -0.32); documents what the default removed
+  const json o = unsteady_orders("flux_implicit");
+  double worst = 1e300;
+  for (const char* f : {"alpha_s", "u_g", "theta"}) worst = std::min(worst, o[f][1].get<double>());
+  EXPECT_LT(worst, 0.3);
+}

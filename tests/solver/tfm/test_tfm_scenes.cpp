@@ -114,3 +114,16 @@ TEST(TfmScenes, NonIntegerCellCountIsRejected) {
   const std::string e = error_of({{"scene", "tfm_sedimentation"}, {"cells", 100.5}});
   EXPECT_NE(e.find("cells"), std::string::npos) << e;
 }
+
+TEST(TfmScenes, TheMomentumFormKeysNameTheirValues) {
+  // issue 5: solids_convection flux / flux_implicit / plain, solids_viscous implicit / lagged
+  for (const char* scene : {"tfm_bubbling_bed", "tfm_mms_2d_full"}) {
+    const std::string e = error_of({{"scene", scene}, {"solids_convection", "fluxx"}});
+    EXPECT_NE(e.find("solids_convection: 'fluxx'"), std::string::npos) << e;
+    EXPECT_NE(e.find("flux_implicit"), std::string::npos) << e;
+    const std::string e2 = error_of({{"scene", scene}, {"solids_viscous", "explicit"}});
+    EXPECT_NE(e2.find("solids_viscous: 'explicit'"), std::string::npos) << e2;
+  }
+  const std::string e3 = error_of({{"scene", "tfm_couette"}, {"solids_viscous", "semi"}});
+  EXPECT_NE(e3.find("solids_viscous: 'semi'"), std::string::npos) << e3;
+}

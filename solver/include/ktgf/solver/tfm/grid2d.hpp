@@ -8,11 +8,15 @@
 //   1. closures per cell (visited once per slot, outside the loops): solids pressure P (kinetic +
 //      frictional) and G = dP/dalpha_s (dual number), shear viscosity (kinetic theory + frictional),
 //      drag beta at the cell slip (face beta = mean of its two cells).
-//   2. face predictor of both phases: inertia, explicit upwind convection (u . grad u), viscous
-//      Laplacian div(mu grad u) with its diagonal implicit and the neighbours explicit (stable for
-//      any viscosity) plus, with solids_flux_convection, the lag correction D (u^n - u^{n-1}) that
-//      makes its domain sum telescope (grid2d_momentum.cpp), gravity, explicit grad P; the drag implicit by partial elimination (2x2 per
-//      face), which leaves u_g = u_g* - C_g dp/dn, u_s = u_s* - C_s dp/dn.
+//   2. face predictor of both phases: inertia, explicit upwind convection (u . grad u; the solids'
+//      flux form explicit conservative with the predicted control-volume mass, solids_flux_explicit),
+//      viscous Laplacian div(mu grad u) with its diagonal implicit and the neighbours explicit
+//      (stable for any viscosity) plus, with solids_flux_convection, the lag correction
+//      D (u^n - u^{n-1}) that makes its domain sum telescope (grid2d_momentum.cpp), or for the solids
+//      the neighbours implicit too (solids_viscous_implicit: one 5-point solve per face grid,
+//      grid2d_facesolve.cpp, and the projection incremental on the extrapolated pressure), gravity,
+//      explicit grad P; the drag implicit by partial elimination (2x2 per face), which leaves
+//      u_g = u_g* - C_g dp/dn, u_s = u_s* - C_s dp/dn.
 //   3. projection on the mixture volume flux F = alpha_g' u_g + alpha_s' u_s (alpha' the TVD
 //      van Leer face fractions, upwind of the previous velocities): div F = 0 gives a symmetric
 //      positive-definite pressure equation with variable coefficients, solved by MIC(0)-PCG
@@ -149,6 +153,20 @@ struct Grid2DSetup {
   /// (false; not conservative: +2.7 % of the weight in the bubbling bed's momentum budget). See
   /// grid2d_momentum.cpp. The scene tfm_bubbling_bed defaults to the flux form.
   bool solids_flux_convection = false;
+  /// Time treatment of the flux-form solids convection (with solids_flux_convection): explicit
+  /// conservative upwind with the predicted control-volume mass (true: consistent at any fixed
+  /// Courant number; a face whose outflow exceeds its mass in one step falls back to the other form)
+  /// or implicit in the face's own velocity and explicit in the upstream ones (false, the former
+  /// form: a pseudo-inertia sigma = Q dt / (alpha_s d) of the order of the Courant number, so an
+  /// unsteady run at fixed Courant does not converge). See grid2d_momentum.cpp.
+  bool solids_flux_explicit = true;
+  /// Solids viscous Laplacian div(mu_s grad u_s) fully implicit (true: one symmetric 5-point solve of
+  /// the solids velocities per face grid with the drag elimination folded in, and an incremental
+  /// projection: the predictor carries the old pressure gradient, the correction the increment) or
+  /// own coefficient implicit and the neighbours explicit (false, the former form: a pseudo-mass
+  /// D dt per face, D the sum of the neighbour coefficients, with the lag correction of the flux
+  /// form). See grid2d_momentum.cpp and grid2d_facesolve.cpp. The gas viscous term stays lagged.
+  bool solids_viscous_implicit = false;
   double pressure_tol = 1e-10;      ///< PCG: relative residual of the pressure equation [1]
   PressureSolver pressure_solver = PressureSolver::multigrid;  ///< pressure + correction: MG-PCG or MIC(0)-PCG
   ThetaMode theta_mode = ThetaMode::algebraic;  ///< granular temperature: algebraic or transport
@@ -169,6 +187,7 @@ struct Grid2DDiagnostics {
   double max_speed = 0;        ///< largest face speed: gas, and solids next to cells holding solids [m s^-1]
   int pressure_iterations = 0, correction_iterations = 0;  ///< PCG iterations of the last step
   int theta_iterations = 0;    ///< Picard passes of the last theta transport solve
+  int viscous_iterations = 0;  ///< PCG iterations of the last step's implicit solids viscous solves
 };
 
 /// Vertical momentum budget of the mixture (gas + solids) over the control volumes of the internal
@@ -314,6 +333,12 @@ class Grid2D {
   Grid2DSources src_;
   MomentumBudget2D budget_, budget_int_;
   std::vector<double> ug_m1_, us_m1_, vg_m1_, vs_m1_;  // velocities at the start of the previous step
+  Stencil5 vx_, vy_;     // solids_viscous_implicit: the x- and y-face solids systems
+  Pcg5 vpcg_;            // their solver
+  std::vector<std::size_t> vfx_, vfy_;  // unknown index -> face index
+  std::vector<double> vrhs_, vsol_, vax_;  // their scratch
+  std::vector<double> p_m1_;  // incremental projection: the pressure at the start of the previous step
+  int last_v_iter_ = 0;  // PCG iterations of the last step's face solves (x + y)
 };
 
 }  // namespace ktgf::solver::tfm
