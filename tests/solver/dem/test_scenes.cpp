@@ -48,6 +48,18 @@ TEST(Scenes, HomogeneousCoolingOnTwoThreadsFollowsHaff) {
   EXPECT_GT(s["results"]["collisions"].get<double>(), 343.0);
 }
 
+// The spatial sort at every neighbour rebuild vs never (contact.sort_every; dem_hcs's default is
+// 10): both follow Haff within the scene's tolerances, and the final temperatures agree within
+// the same 5 % (the sort reorders the force sums: round-off, amplified by the gas's chaos).
+TEST(Scenes, HomogeneousCoolingSortedOrNotSamePhysics) {
+  const json a = run_checked({{"scene", "dem_hcs"}, {"n_particles", 343}, {"t_end_over_tau", 0.5},
+                              {"contact", {{"sort_every", 0}}}});
+  const json b = run_checked({{"scene", "dem_hcs"}, {"n_particles", 343}, {"t_end_over_tau", 0.5},
+                              {"contact", {{"sort_every", 1}}}});
+  const double ta = a["results"]["theta_end"], tb = b["results"]["theta_end"];
+  EXPECT_NEAR(tb, ta, 0.05 * ta);
+}
+
 TEST(SceneConfig, UnknownKeyNamesItsPath) {
   try {
     resolve_scene({{"scene", "dem_wall_drop"}, {"contact", {{"k_nn", 1.0}}}});
@@ -107,7 +119,7 @@ TEST(Scenes, PouredDiscsPackNearRandomClosePacking2D) {
 TEST(SceneConfig, NonPhysicalContactValuesAreErrorsNamingTheKey) {
   for (const auto& [key, value] : std::vector<std::pair<std::string, double>>{
            {"e", 0.0}, {"e", 1.5}, {"k_n", -1.0}, {"steps_per_contact", 0.0}, {"mu", -0.1}, {"threads", -1.0},
-           {"threads", 1.5}}) {
+           {"threads", 1.5}, {"sort_every", -1.0}, {"sort_every", 2.5}}) {
     try {
       run_scene(resolve_scene({{"scene", "dem_binary_collision"}, {"contact", {{key, value}}}}));
       ADD_FAILURE() << key << " = " << value << " accepted";
