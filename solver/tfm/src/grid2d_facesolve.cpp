@@ -32,8 +32,8 @@
 // 0.66-0.83 on the seven fields; lagged with the correction 0.0134 / 0.0074 / 0.0036, 0.20 / 0.093
 // / 0.032, orders 1.06-1.52 (its residual is still below the other errors here). Bubbling beds: dp
 // / weight 0.9975 (quick 12 x 40), 1.0013 (15 x 100; viscous budget -6e-5 of the weight, lagged
-// +1.1e-3), DEM-match cfl 0.3 0.984; ~20 % fewer cell-steps per CPU second (the two solves, ~10
-// MIC(0)-PCG iterations each). The default stays lagged (more accurate in the MMS at these grids,
+// +1.1e-3), DEM-match cfl 0.3 0.984; 1/3 fewer cell-steps per CPU second (15 x 100: 1.14e6 vs
+// 1.66e6; the two MIC(0)-PCG face solves per step). The default stays lagged (more accurate in the MMS at these grids,
 // cheaper); both are measured in the README (issue 5). The Couette step limit is not set by the
 // viscous term: implicit, dt x shear rate 0.06 and 0.07 run, 0.08 loses the mirror symmetry at 2e-8, 0.1
 // diverges (lagged: 0.08 runs, 0.1 diverges).
