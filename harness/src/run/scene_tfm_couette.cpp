@@ -24,7 +24,10 @@
 // Step: dt = dt_shear / shear_rate, the CFL limit off (x-uniform flow has no x-transport). Measured:
 // dt_shear = 0.05 runs, 0.1 diverges within 300 steps (JJ walls, alpha_s = 0.3; no-slip walls from
 // theta_Lun / 2 likewise): an explicit coupling of the step (open; candidates: the lagged theta in
-// the solids pressure gradient, the lagged viscosities), so the default is 0.04. The JJ strip relaxes
+// the solids pressure gradient, the lagged viscosities), so the default is 0.04. Not the viscous
+// diffusion: with solids_viscous = implicit (the solids viscous neighbours at the new level, issue 5)
+// 0.07 runs, 0.08 loses the mirror symmetry at 2e-8 and 0.1 diverges at every alpha_s (lagged: 0.08
+// runs; at 0.1 alpha_s = 0.3 diverges, 0.1 and 0.5 end off their tolerances). The JJ strip relaxes
 // slowly (the slowest mode is the alpha_s / theta redistribution across the gap): t_end_shear_jj =
 // 2000 shear times leaves a tau spread of 3e-4 at alpha_s = 0.3 (1e-14 at 0.1, 2e-5 at 0.5).
 // Measured at H = 40 d_p, 20 rows: JJ cores deviate from Lun by -4.1 % (alpha_s 0.1), -2.1 % (0.3),

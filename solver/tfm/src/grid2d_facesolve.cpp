@@ -36,7 +36,7 @@
 // 1.66e6; the two MIC(0)-PCG face solves per step). The default stays lagged (more accurate in the MMS at these grids,
 // cheaper); both are measured in the README (issue 5). The Couette step limit is not set by the
 // viscous term: implicit, dt x shear rate 0.06 and 0.07 run, 0.08 loses the mirror symmetry at 2e-8, 0.1
-// diverges (lagged: 0.08 runs, 0.1 diverges).
+// diverges (lagged: 0.08 runs, 0.1 fails).
 #include <algorithm>
 #include <cmath>
 
