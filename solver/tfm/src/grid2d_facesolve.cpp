@@ -26,7 +26,7 @@
 // correction the increment p^{n+1} - pe with the local (diagonal) sensitivities, which drop (D / (a
 // + D)) grad(p^{n+1} - pe) of the solids momentum. With pe = p^n (first tried) that splitting error
 // is O(dt) x (D / (a + D)), which grows like 1 / h before it saturates: the unsteady MMS (courant
-// 0.4) then converged at 0.2-0.5 only (errors at 64: alpha_s 0.082, u_s 0.47); with the
+// 0.4) then converged at 0.2-0.6 only (errors at 64: alpha_s 0.082, u_s 0.47); with the
 // extrapolation it is O(dt^2). Measured (tfm_mms_2d_full unsteady, courant 0.4, flux, 32 / 64 /
 // 128): implicit alpha_s 0.0168 / 0.0117 / 0.0073, u_s 0.30 / 0.18 / 0.11, orders 64 -> 128
 // 0.66-0.83 on the seven fields; lagged with the correction 0.0134 / 0.0074 / 0.0036, 0.20 / 0.093
