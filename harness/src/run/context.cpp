@@ -55,8 +55,6 @@ json contact_defaults() {
   return {{"normal", "hooke"},   {"k_n", 1.0e4},  {"e_star", 1.0e8}, {"e", 0.9},   {"tangential", "none"},
           {"k_t", 2.857e3},      {"eta_t", 0.0},  {"mu", 0.5},       {"rolling", "none"}, {"mu_r", 0.0},
           {"steps_per_contact", 50.0}, {"skin", 0.2}, {"threads", 1},
-          // spatial sort of the particles every sort_every-th neighbour rebuild (0: never; Engine::sort_every)
-          {"sort_every", 0},
           // mindlin, epsd, van_der_waals (catalogue defaults of contact/{tangential,rolling,cohesion}.hpp)
           {"g_star", 4.0e7}, {"eta_r", 0.3}, {"k_r_factor", 2.25}, {"cohesion", "none"}, {"hamaker", 1.0e-19},
           {"s_min", 4.0e-10}, {"s_cut", 1.0e-7}, {"r_asp", 0.0}};
@@ -81,6 +79,8 @@ void check_contact(const json& c) {
   // with many contacts, ~1e5 dilute: README "OpenMP")
   if (!c.at("threads").is_number_integer() || c.at("threads").get<int>() < 0 || c.at("threads").get<int>() > 256)
     throw Error(fmt::format("contact.threads = {}: expected an integer in [0, 256] (0 = all cores)", c.at("threads").dump()));
+  // spatial sort every sort_every-th neighbour rebuild (Engine::sort_every): a key only of the
+  // scenes that never address a particle by its index (dem_hcs); elsewhere it is an unknown key
   if (c.contains("sort_every") &&
       (!c.at("sort_every").is_number_integer() || c.at("sort_every").get<long long>() < 0 ||
        c.at("sort_every").get<long long>() > 1000000))

@@ -244,7 +244,9 @@ SceneKind hcs_scene() {
   json c = contact_defaults();
   c["k_n"] = 1.0e5;
   // spatial sort every 10th neighbour rebuild (every ~2000 steps at alpha_s = 0.3): the lattice
-  // start is in cell order, the sort keeps it so as the gas mixes (README "LAMMPS")
+  // start is in cell order, the sort keeps it so as the gas mixes (README "Performance"). Safe
+  // here: the scene reads the particles only as whole sets (velocities, the common mass); the
+  // key exists only in the scenes that do so (others reject it as unknown)
   c["sort_every"] = 10;
   json d = {{"dimension", 3},
             {"contact", c},

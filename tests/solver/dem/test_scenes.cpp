@@ -60,6 +60,25 @@ TEST(Scenes, HomogeneousCoolingSortedOrNotSamePhysics) {
   EXPECT_NEAR(tb, ta, 0.05 * ta);
 }
 
+// contact.sort_every: only dem_hcs has it (a scene that addresses particles by index, as the
+// binary collision does, would read the wrong particle after a sort); bad values name the key.
+TEST(SceneConfig, SortEveryOnlyWhereSafeAndChecked) {
+  try {
+    resolve_scene({{"scene", "dem_binary_collision"}, {"contact", {{"sort_every", 1}}}});
+    FAIL() << "dem_binary_collision accepted contact.sort_every";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("contact.sort_every: unknown key"), std::string::npos) << e.what();
+  }
+  for (const json& v : {json(-1), json(2.5), json("10")}) {
+    try {
+      run_scene(resolve_scene({{"scene", "dem_hcs"}, {"n_particles", 64}, {"contact", {{"sort_every", v}}}}));
+      ADD_FAILURE() << "contact.sort_every = " << v.dump() << " accepted";
+    } catch (const Error& e) {
+      EXPECT_NE(std::string(e.what()).find("contact.sort_every"), std::string::npos) << e.what();
+    }
+  }
+}
+
 TEST(SceneConfig, UnknownKeyNamesItsPath) {
   try {
     resolve_scene({{"scene", "dem_wall_drop"}, {"contact", {{"k_nn", 1.0}}}});
@@ -119,7 +138,7 @@ TEST(Scenes, PouredDiscsPackNearRandomClosePacking2D) {
 TEST(SceneConfig, NonPhysicalContactValuesAreErrorsNamingTheKey) {
   for (const auto& [key, value] : std::vector<std::pair<std::string, double>>{
            {"e", 0.0}, {"e", 1.5}, {"k_n", -1.0}, {"steps_per_contact", 0.0}, {"mu", -0.1}, {"threads", -1.0},
-           {"threads", 1.5}, {"sort_every", -1.0}, {"sort_every", 2.5}}) {
+           {"threads", 1.5}}) {
     try {
       run_scene(resolve_scene({{"scene", "dem_binary_collision"}, {"contact", {{key, value}}}}));
       ADD_FAILURE() << key << " = " << value << " accepted";
