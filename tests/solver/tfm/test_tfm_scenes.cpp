@@ -127,3 +127,14 @@ TEST(TfmScenes, TheMomentumFormKeysNameTheirValues) {
   const std::string e3 = error_of({{"scene", "tfm_couette"}, {"solids_viscous", "semi"}});
   EXPECT_NE(e3.find("solids_viscous: 'semi'"), std::string::npos) << e3;
 }
+
+TEST(TfmScenes, CouetteWithTheImplicitSolidsViscousTermMeetsLun) {
+  // solids_viscous = implicit on the x-periodic grid with moving no-slip and Johnson-Jackson walls
+  // (the face solves wrap in x and take the walls on their diagonal): the steady state is the
+  // lagged form's, so every check of the scene holds (no-slip: Lun et al. 1984 within 1e-6)
+  const auto out = harness::run_scene(harness::resolve_scene(
+      {{"scene", "tfm_couette"}, {"alpha_s", {0.3}}, {"solids_viscous", "implicit"}}));
+  ASSERT_TRUE(out.summary["complete"].get<bool>());
+  ASSERT_GE(out.summary["checks"].size(), 10u);
+  for (const auto& c : out.summary["checks"]) EXPECT_TRUE(c["pass"].get<bool>()) << c["name"] << " " << c["measured"];
+}
