@@ -262,7 +262,9 @@ void Grid2D::theta_transport(double dt) {
         }
       auto& x = twork_[9];  // solution buffer (warm start: the iterate), after the buf() slots 0-8
       x = th;
-      tpcg_.solve(ta_, rhs, x, 1e-12, 5000, 1e-200);
+      // MG-PCG where the pressure uses it (MIC(0)-PCG was 66 % of a theta-transport bubbling run)
+      if (s_.pressure_solver == PressureSolver::multigrid) tmg_.solve(ta_, rhs, x, 1e-12, 5000, 1e-200);
+      else tpcg_.solve(ta_, rhs, x, 1e-12, 5000, 1e-200);
       for (std::size_t c = 0; c < nc; ++c) {
         const double next = std::max(x[c], 0.0);
         change = std::max(change, std::abs(next - th[c]));

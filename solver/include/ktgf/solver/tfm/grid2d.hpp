@@ -328,6 +328,7 @@ class Grid2D {
   std::vector<double> fsx_, fsy_;  // solids volume fluxes of the step (theta transport)
   Stencil5 ta_;                     // theta conduction operator
   Pcg5 tpcg_;                       // its solver (own instance: the pressure solver may change)
+  MultigridPcg5 tmg_;               // its MG-PCG (pressure_solver = multigrid: the same choice as the pressure)
   std::vector<std::vector<double>> twork_;  // theta scratch
   std::vector<double> tsink_, tsrc_, tkap_;  // per-cell theta coefficients
   Grid2DSources src_;
