@@ -24,11 +24,13 @@ namespace {
 struct Window {
   MomentumBudget2D b;  ///< time integrals over the window
   double T = 0, weight = 0, dp_mean = 0;
+  int min_viscous_iterations = 1 << 30;  ///< fewest face-solve iterations of a step (implicit viscous)
+  double min_alpha = 0;
 };
 
 /// Runs the small bubbling box (0.05 m x 0.2 m, 10 x 40, d_p 0.3 mm, U = 0.3 m/s ~ 4 U_mf, bed
 /// 0.1 m at 0.55 with a seeded perturbation) and integrates the budget over [t0, t1].
-Window bubbling_box(bool flux, double t0, double t1, bool periodic = false) {
+Window bubbling_box(bool flux, double t0, double t1, bool periodic = false, bool viscous_implicit = false) {
   Grid2DSetup s;
   s.nx = 10;
   s.ny = 40;
@@ -37,6 +39,7 @@ Window bubbling_box(bool flux, double t0, double t1, bool periodic = false) {
   s.u_inlet = 0.3;
   s.solids_flux_convection = flux;
   s.periodic_x = periodic;
+  s.solids_viscous_implicit = viscous_implicit;
   Grid2D g(s);
   std::vector<double> a(std::size_t(s.nx * s.ny), 0.0);
   for (int j = 0; j < 20; ++j)
@@ -49,8 +52,10 @@ Window bubbling_box(bool flux, double t0, double t1, bool periodic = false) {
   for (int k = 1; g.time() < t1 - 1e-12; ++k) {
     g.run_until(std::min(t1, t0 + 0.002 * k));
     w.dp_mean += g.row_pressure(0) - g.row_pressure(s.ny - 1);
+    w.min_viscous_iterations = std::min(w.min_viscous_iterations, g.diagnostics().viscous_iterations);
     ++n;
   }
+  w.min_alpha = g.diagnostics().min_alpha;
   w.dp_mean /= n;
   const MomentumBudget2D& b1 = g.momentum_budget_integral();
   w.T = t1 - t0;
@@ -126,44 +131,20 @@ TEST(TfmGrid2DMomentum, ImplicitSolidsViscousRemovesThePseudoMass) {
   // above finds (> 1e-2 of the weight) is gone, and the incremental projection keeps the budget
   // identity and dp = weight
   for (const bool flux : {false, true}) {
-    Grid2DSetup s;
-    s.nx = 10;
-    s.ny = 40;
-    s.width = 0.05;
-    s.height = 0.2;
-    s.u_inlet = 0.3;
-    s.solids_flux_convection = flux;
-    s.solids_viscous_implicit = true;
-    Grid2D g(s);
-    std::vector<double> a(std::size_t(s.nx * s.ny), 0.0);
-    for (int j = 0; j < 20; ++j)
-      for (int i = 0; i < s.nx; ++i) a[g.cell(i, j)] = 0.55 - 0.01 * ((i * 7 + j * 3) % 5);
-    g.initialise(a, 1e-4);
-    g.run_until(0.3);
-    const MomentumBudget2D b0 = g.momentum_budget_integral();
-    double dp = 0;
-    int n = 0;
-    for (int k = 1; g.time() < 1.5 - 1e-12; ++k) {
-      g.run_until(std::min(1.5, 0.3 + 0.002 * k));
-      dp += g.row_pressure(0) - g.row_pressure(s.ny - 1);
-      ++n;
-      ASSERT_GT(g.diagnostics().viscous_iterations, 0);
-    }
-    const MomentumBudget2D& b1 = g.momentum_budget_integral();
-    auto d = [&](double MomentumBudget2D::*m) { return b1.*m - b0.*m; };
-    const double W = -d(&MomentumBudget2D::weight);
-    EXPECT_NEAR(d(&MomentumBudget2D::inertia),
-                d(&MomentumBudget2D::gas_pressure) - W + d(&MomentumBudget2D::solids_pressure) +
-                    d(&MomentumBudget2D::convection_gas) + d(&MomentumBudget2D::convection_solids) +
-                    d(&MomentumBudget2D::viscous_gas) + d(&MomentumBudget2D::viscous_solids) +
-                    d(&MomentumBudget2D::correction),
+    const Window w = bubbling_box(flux, 0.3, 1.5, false, true);
+    ASSERT_GT(w.min_viscous_iterations, 0);
+    const MomentumBudget2D& b = w.b;
+    const double W = -b.weight;
+    EXPECT_NEAR(b.inertia,
+                b.gas_pressure - W + b.solids_pressure + b.convection_gas + b.convection_solids + b.viscous_gas +
+                    b.viscous_solids + b.correction,
                 1e-12 * W);
-    const double viscous = (d(&MomentumBudget2D::viscous_solids) + d(&MomentumBudget2D::viscous_gas)) / W;
+    const double viscous = (b.viscous_solids + b.viscous_gas) / W;
     EXPECT_LT(std::abs(viscous), 2e-3) << "flux " << flux << ": " << viscous;
     // dp = weight with the conservative flux form (the plain form keeps its convective residual)
     if (flux) {
-      EXPECT_NEAR(dp / n / (W / 1.2 / 0.05), 1.0, 0.02);
+      EXPECT_NEAR(w.dp_mean / (w.weight / 0.05), 1.0, 0.02);
     }
-    EXPECT_GE(g.diagnostics().min_alpha, -1e-6);
+    EXPECT_GE(w.min_alpha, -1e-6);
   }
 }
