@@ -209,7 +209,11 @@ void Grid2D::theta_transport(double dt) {
           if constexpr (!std::is_same_v<Em, None>)
             for (std::size_t c = 0; c < nc; ++c) {
               const double t = std::max(th[c], 1e-12);  // slip production is singular at theta = 0
-              const auto st = state(c, t);
+              // alpha_s as in beta_ (floored at alpha_floor): J2 ~ beta^2 / alpha_s with beta taken at
+              // the floor and the raw alpha_s below it (the freeboard) was a source without a matching
+              // sink 3 beta, whose Picard iterate grew x3 per pass (theta 1e-4 -> 1e9 in 20 passes at alpha_s 1e-23)
+              auto st = state(c, t);
+              st.alpha_s = std::max(st.alpha_s, s_.alpha_floor);
               // a positive source f ~ theta^-1/2 (the beta-slip production J2): Newton about the
               // iterate, f ~ f* + f' (theta - theta*), f' = -f*/(2 theta*): sink f*/(2 theta*), source 1.5 f*
               auto beta_slip = [&](double f) {

@@ -208,3 +208,29 @@ TEST(TfmBetaSlipExchange, RaisesTheBedThetaOverViscousDampingAlone) {
   EXPECT_GT(damp, 0.0);
   EXPECT_LT(it_js, Grid2DSetup{}.theta_max_iter);  // the Newton-linearised J2 lets the Picard passes converge
 }
+
+TEST(TfmBetaSlipExchange, TraceSolidsInTheFreeboardStayCoolAndThePicardConverges) {
+  // A freeboard holding trace solids, alpha_s = 1e-20 below alpha_floor (1e-8), where the drag beta is
+  // taken at the floor. J2 = beta^2 d slip^2 / (4 alpha rho sqrt(pi theta)) must use the same alpha_s, or
+  // it is 1e12 x the damping 3 beta that should balance it (the Picard iterate then grew x3 per pass).
+  // Bound by hand: dilute J1 = J2 gives theta^1.5 = (beta/alpha) d slip^2 / (12 rho_s sqrt(pi)), with
+  // Wen-Yu beta/alpha = 0.75 C_D rho_g slip / d; at slip 1 m/s (above any slip here; u_inlet 0.3 m/s),
+  // Re = 1.16 * 1 * 3e-4 / 1.84e-5 = 18.9, C_D = 24/Re (1 + 0.15 Re^0.687) = 2.70, beta/alpha = 7830 s^-1,
+  // theta^1.5 = 7830 * 3e-4 / (12 * 2500 * 1.7725) = 4.4e-5, theta = 1.25e-3 m^2/s^2 < 1e-2.
+  Grid2DSetup s = box(10, 40, 0.05, 0.2);
+  s.u_inlet = 0.3;
+  s.closures.exchange = fluctuation_exchange::VanWachemJs{};
+  ASSERT_EQ(s.theta_iteration, ThetaIteration::converged);
+  Grid2D g(s);
+  auto a = bubbling_fill(g);
+  for (double& x : a)
+    if (x == 0.0) x = 1e-20;
+  g.initialise(a, 1e-4);
+  for (int k = 1; k <= 10; ++k) {
+    g.run_until(0.002 * k);
+    EXPECT_LT(g.diagnostics().theta_iterations, s.theta_max_iter) << "t " << g.time();
+    double worst = 0;
+    for (double t : g.theta()) worst = std::max(worst, t);
+    EXPECT_LT(worst, 1e-2) << "t " << g.time();
+  }
+}
