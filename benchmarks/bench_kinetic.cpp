@@ -8,13 +8,21 @@
 #include <span>
 #include <vector>
 
+#include "ktgf/bulk_viscosity/garzo_dufty.hpp"
+#include "ktgf/bulk_viscosity/gtsh.hpp"
 #include "ktgf/bulk_viscosity/lun.hpp"
 #include "ktgf/conductivity/cao_ahmadi.hpp"
+#include "ktgf/conductivity/garzo_dufty.hpp"
 #include "ktgf/conductivity/gidaspow.hpp"
+#include "ktgf/conductivity/gtsh.hpp"
 #include "ktgf/conductivity/lun.hpp"
 #include "ktgf/conductivity/syamlal_obrien.hpp"
+#include "ktgf/dissipation/garzo_dufty.hpp"
+#include "ktgf/dissipation/gtsh.hpp"
 #include "ktgf/dissipation/lun.hpp"
+#include "ktgf/fluctuation_exchange/gidaspow_beta_slip.hpp"
 #include "ktgf/fluctuation_exchange/gidaspow_j2.hpp"
+#include "ktgf/fluctuation_exchange/gtsh.hpp"
 #include "ktgf/fluctuation_exchange/koch_sangani.hpp"
 #include "ktgf/fluctuation_exchange/viscous_damping.hpp"
 #include "ktgf/radial_distribution/carnahan_starling.hpp"
@@ -26,9 +34,12 @@
 #include "ktgf/radial_distribution/torquato.hpp"
 #include "ktgf/shear_viscosity/cao_ahmadi.hpp"
 #include "ktgf/shear_viscosity/collisional.hpp"
+#include "ktgf/shear_viscosity/garzo_dufty.hpp"
 #include "ktgf/shear_viscosity/gidaspow.hpp"
+#include "ktgf/shear_viscosity/gtsh.hpp"
 #include "ktgf/shear_viscosity/lun.hpp"
 #include "ktgf/shear_viscosity/syamlal_obrien.hpp"
+#include "ktgf/solids_pressure/garzo_dufty.hpp"
 #include "ktgf/solids_pressure/lun.hpp"
 #include "ktgf/solids_pressure/ma_ahmadi.hpp"
 
@@ -54,6 +65,7 @@ const std::vector<S>& states() {
       x.g0 = cs(radial_distribution::Args<double>{x.alpha_s, x.alpha_max});
       x.beta = 1e4 * u(rng);
       x.mu_g = 1.8e-5;
+      x.rho_g = 1.2;
       x.slip = u(rng);
       x.l_char = 0.05;
     }
@@ -118,6 +130,18 @@ KTGF_STATE_BENCH(conductivity, CaoAhmadi)
 KTGF_STATE_BENCH(fluctuation_exchange, ViscousDamping)
 KTGF_STATE_BENCH(fluctuation_exchange, KochSangani)
 KTGF_STATE_BENCH(fluctuation_exchange, GidaspowJ2)
+KTGF_STATE_BENCH(fluctuation_exchange, GidaspowBetaSlip)
+KTGF_STATE_BENCH(fluctuation_exchange, VanWachemJs)
+KTGF_STATE_BENCH(fluctuation_exchange, Gtsh)
+KTGF_STATE_BENCH(solids_pressure, GarzoDufty)
+KTGF_STATE_BENCH(shear_viscosity, GarzoDufty)
+KTGF_STATE_BENCH(shear_viscosity, Gtsh)
+KTGF_STATE_BENCH(bulk_viscosity, GarzoDufty)
+KTGF_STATE_BENCH(bulk_viscosity, Gtsh)
+KTGF_STATE_BENCH(dissipation, GarzoDufty)
+KTGF_STATE_BENCH(dissipation, Gtsh)
+KTGF_STATE_BENCH(conductivity, GarzoDufty)
+KTGF_STATE_BENCH(conductivity, Gtsh)
 
 // Radial distributions: SoA inputs alpha_s, alpha_max.
 struct RdfData {
