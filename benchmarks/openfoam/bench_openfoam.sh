@@ -8,7 +8,9 @@
 # bed-height statistics) via postprocess.py.
 #   usage: benchmarks/openfoam/bench_openfoam.sh [END_TIME=2] [OUT=reports/openfoam]
 #   env: KTGF_OF_STARTUP (s discarded, default 0.5), KTGF_OF_KEEP=DIR keeps the case there (to rerun
-#   postprocess.py on it), KTGF_OF_CASE=DIR postprocesses an existing case instead of running OpenFOAM.
+#   postprocess.py on it), KTGF_OF_CASE=DIR postprocesses an existing case instead of running OpenFOAM,
+#   KTGF_OF_GAS=constant_density replaces the tutorial's perfect-gas air by air of constant density
+#   1.16 kg/m^3 (ktgf's incompressible gas), to isolate the gas compressibility in the comparison.
 set -euo pipefail
 END_TIME=${1:-2}
 OUT=$(realpath -m "${2:-reports/openfoam}")
@@ -40,6 +42,15 @@ sed -i 's/^internalField .*uniform [0-9.e+-]*;/internalField       uniform 300;/
 # Run length; write only the end state; pressure at inlet and outlet every step.
 sed -i "s/^endTime .*/endTime         $END_TIME;/; s/^writeInterval .*/writeInterval   $END_TIME;/" system/controlDict
 python3 "$HERE/add_probes.py" system/controlDict
+case "${KTGF_OF_GAS:-perfect_gas}" in
+  perfect_gas) ;;
+  constant_density)
+    sed -i 's/^\( *equationOfState\) *perfectGas;/\1 rhoConst;/' constant/thermophysicalProperties.air
+    sed -i 's/^\( *\)thermodynamics$/\1equationOfState\n\1{\n\1    rho         1.16;\n\1}\n\1thermodynamics/' \
+      constant/thermophysicalProperties.air
+    grep -q 'rhoConst' constant/thermophysicalProperties.air ;;
+  *) echo "KTGF_OF_GAS must be perfect_gas or constant_density, got '${KTGF_OF_GAS}'" >&2; exit 2 ;;
+esac
 blockMesh > log.blockMesh 2>&1
 setFields > log.setFields 2>&1
 /usr/bin/time -f '%e %U %S' -o time.txt twoPhaseEulerFoam > log.solver 2>&1
