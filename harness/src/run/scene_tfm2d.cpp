@@ -332,7 +332,8 @@ bool run_tfm_bubbling_bed(Context& ctx, json& results, json& checks) {
         {"solids_pressure", &B::solids_pressure}, {"convection_gas", &B::convection_gas},
         {"convection_solids", &B::convection_solids}, {"viscous_gas", &B::viscous_gas},
         {"viscous_solids", &B::viscous_solids},   {"viscous_solids_bottom", &B::viscous_solids_bottom},
-        {"viscous_solids_top", &B::viscous_solids_top}, {"inertia", &B::inertia},
+        {"viscous_solids_top", &B::viscous_solids_top}, {"convection_solids_bottom", &B::convection_solids_bottom},
+        {"convection_solids_top", &B::convection_solids_top}, {"inertia", &B::inertia},
         {"correction", &B::correction},           {"momentum_rate", &B::momentum}};
     for (const auto& [name, m] : terms) mb[name] = (b1.*m - budget0.*m) / scale;
     mb["definitions"] = "time integrals of the terms of tfm::MomentumBudget2D (grid2d.hpp) over the statistics "

@@ -43,8 +43,10 @@ struct FluxConv {
     if (q > 0) w_in += q / d, wu += q / d * u_up;
     else w_out -= q / d;
   }
+  /// Whether terms() takes the explicit conservative form (else the implicit-own fallback).
+  [[nodiscard]] bool explicit_taken(double mass, bool explicit_form) const { return explicit_form && mass >= w_out; }
   [[nodiscard]] std::pair<double, double> terms(double mass, double u_own, bool explicit_form) const {
-    if (explicit_form && mass >= w_out) return {w_in - w_out, wu - w_out * u_own};
+    if (explicit_taken(mass, explicit_form)) return {w_in - w_out, wu - w_out * u_own};
     return {w_in, wu};
   }
 };

@@ -45,7 +45,7 @@ void Grid2D::momentum_step(double dt) {
   // Face arrays (x-faces then y-faces): predictors, sensitivities, fractions.
   const std::size_t nxf = ug_.size(), nyf = vg_.size();
   // scratch buffers kept between steps (no allocation per step)
-  if (work_.size() < 64) work_.resize(64);
+  if (work_.size() < 80) work_.resize(80);
   int next_buf = 0;
   auto buf = [&](std::size_t n) -> std::vector<double>& {
     auto& v = work_[std::size_t(next_buf++)];
@@ -70,6 +70,18 @@ void Grid2D::momentum_step(double dt) {
   // 1-3 s): inertia - convection - d(momentum)/dt = +0.02 % of the weight at 15 x 100 (plain form:
   // +2.7 %; the 1D column's "own upstream flux" along the normal, as first written here: +0.6 %).
   // periodic_x: the fluxes and stencils wrap.
+  // Budget bookkeeping (MomentumBudget2D, SolidsConvectionX2D): the face equation is
+  // (M^{n+1} u^{n+1} - M^n u^n) / dt + sum of the boundary fluxes = forces, M^{n+1} = M^n + dt (in - out).
+  // The convection is the flux sum alone (bc_sb - (bc_sd - bc_sm) u^{n+1}); the mass change bc_sm u^{n+1}
+  // is the inertia's. Booked with the convection (the former bookkeeping), the domain sum was -sum u dM/dt,
+  // the advective form's, which no wall condition makes vanish in an unsteady bed: -1.6 % of the
+  // weight in tfm_bubbling_bed_openfoam (no-slip solids walls, 1-2 s), -0.27 % with free-slip walls,
+  // -1.3 % in tfm_bubbling_bed (1.5-2 s), all of it in the bed's interior (wall columns 3 %), none a
+  // boundary flux. The flux sum telescopes to the flux through the bottom row's centres (+0.007 % /
+  // +0.009 %; the walls are not crossed) to round-off (test_grid2d_momentum.cpp), and the step is
+  // unchanged. What is left of the non-conservation, inertia - convection - d(momentum)/dt = +0.19-
+  // 0.20 % in all three runs, is the one-step lag: the control volumes' predicted mass (fluxes of the
+  // step's start velocities) differs from the continuity's (its end velocities) by dt div(alpha' dv).
   // Time level (issue 5; detail::FluxConv): the former form, implicit in the face's own velocity and
   // explicit in the upstream ones (solids_flux_explicit = false, scene key flux_implicit), solves
   // (1 + sigma) d_t u + u.grad u with sigma = Q dt / (alpha_s d) ~ the Courant number, so at a fixed
@@ -176,6 +188,18 @@ void Grid2D::momentum_step(double dt) {
   // convection / viscous terms as (explicit part) - (implicit coefficient) x v_new
   auto &bo_g = buf(nyf), &bo_s = buf(nyf), &bc_g = buf(nyf), &bc_sd = buf(nyf), &bc_sb = buf(nyf), &bv_gd = buf(nyf),
        &bv_gb = buf(nyf), &bv_sd = buf(nyf), &bv_sb = buf(nyf);
+  // flux-form solids convection per face (both face grids), for the budgets: the control volume's
+  // predicted mass change rho_s (in - out) / V (cm), whether the face took the implicit-own fallback
+  // (fb), and the flux through the ends of the budgets' domains (the first / last row or column of
+  // cell centres): the inflowing momentum (e*i) and the outflow weight (e*o, times the face's velocity)
+  auto &bc_sm = buf(nyf), &bc_fb = buf(nyf), &bc_ebi = buf(nyf), &bc_ebo = buf(nyf), &bc_eti = buf(nyf),
+       &bc_eto = buf(nyf);
+  auto &bcx_b = buf(nxf), &bcx_d = buf(nxf), &bcx_m = buf(nxf), &bcx_fb = buf(nxf), &bcx_ewi = buf(nxf),
+       &bcx_ewo = buf(nxf), &bcx_eei = buf(nxf), &bcx_eeo = buf(nxf);
+  auto end_flux = [&](double q, double d, double u_up, double& in, double& out) {
+    if (q > 0) in += rs * q / d * u_up;
+    else out -= rs * q / d;
+  };
   if (flux_conv) {
     for (int j = 0; j < ny; ++j) {
       for (int i = i_first; i < nx; ++i) {
@@ -248,13 +272,18 @@ void Grid2D::momentum_step(double dt) {
       }
       if (flux_conv) {
         FluxConv fc;
-        fc.in(0.5 * (qx[xfw(i - 1, j)] + qx[F]), dx_, us_[xfw(i - 1, j)]);
-        fc.in(-0.5 * (qx[xf(i + 1, j)] + qx[F]), dx_, us_[xf(i + 1, j)]);
+        const double qw = 0.5 * (qx[xfw(i - 1, j)] + qx[F]), qe = -0.5 * (qx[xf(i + 1, j)] + qx[F]);
+        fc.in(qw, dx_, us_[xfw(i - 1, j)]);
+        fc.in(qe, dx_, us_[xf(i + 1, j)]);
         if (j > 0) fc.in(0.5 * (qy[yf(wc(i - 1), j)] + qy[yf(i, j)]), dy_, us_[xf(i, j - 1)]);
         if (j + 1 < ny) fc.in(-0.5 * (qy[yf(wc(i - 1), j + 1)] + qy[yf(i, j + 1)]), dy_, us_[xf(i, j + 1)]);
         const auto [d, b] = fc.terms(as * c0, us_[F], flux_explicit);
         a_s += rs * d;
         b_s += rs * b;
+        bcx_b[F] = rs * b, bcx_d[F] = rs * d, bcx_m[F] = rs * (fc.w_in - fc.w_out);
+        bcx_fb[F] = fc.explicit_taken(as * c0, flux_explicit) ? 0.0 : 1.0;
+        if (!per && i == 1) end_flux(qw, dx_, us_[xf(0, j)], bcx_ewi[F], bcx_ewo[F]);
+        if (!per && i + 1 == nx) end_flux(qe, dx_, us_[xf(nx, j)], bcx_eei[F], bcx_eeo[F]);
       }
       if (visc) {
         // div(mu grad u): east/west cell viscosities, north/south corner means; top/bottom zero gradient
@@ -373,8 +402,9 @@ void Grid2D::momentum_step(double dt) {
       if (flux_conv && !top) {
         {
           FluxConv fc;
-          fc.in(0.5 * (qy[yf(i, j - 1)] + qy[F]), dy_, vs_[yf(i, j - 1)]);
-          fc.in(-0.5 * (qy[yf(i, j + 1)] + qy[F]), dy_, vs_[yf(i, j + 1)]);
+          const double qs = 0.5 * (qy[yf(i, j - 1)] + qy[F]), qn = -0.5 * (qy[yf(i, j + 1)] + qy[F]);
+          fc.in(qs, dy_, vs_[yf(i, j - 1)]);
+          fc.in(qn, dy_, vs_[yf(i, j + 1)]);
           if (i > 0 || per) fc.in(0.5 * (qx[xf(i, j - 1)] + qx[xf(i, j)]), dx_, vs_[yf(wc(i - 1), j)]);
           if (i + 1 < nx || per) fc.in(-0.5 * (qx[xf(i + 1, j - 1)] + qx[xf(i + 1, j)]), dx_, vs_[yf(wc(i + 1), j)]);
           const auto [d, b] = fc.terms(as * c0, vs_[F], flux_explicit);
@@ -382,6 +412,10 @@ void Grid2D::momentum_step(double dt) {
           b_s += rs * b;
           bc_sd[F] = rs * d;
           bc_sb[F] = rs * b;
+          bc_sm[F] = rs * (fc.w_in - fc.w_out);
+          bc_fb[F] = fc.explicit_taken(as * c0, flux_explicit) ? 0.0 : 1.0;
+          if (j == 1) end_flux(qs, dy_, vs_[yf(i, 0)], bc_ebi[F], bc_ebo[F]);
+          if (j + 1 == ny) end_flux(qn, dy_, vs_[yf(i, ny)], bc_eti[F], bc_eto[F]);
         }
       }
       if (visc) {
@@ -664,7 +698,13 @@ void Grid2D::momentum_step(double dt) {
                                          : P_[ct] - P_[cb]) * dx_;
         b.weight -= (rg * ag + rs * as) * s_.g * V;
         b.convection_gas += bc_g[F] * V;
-        b.convection_solids += (bc_sb[F] - bc_sd[F] * ve_s) * V;
+        // the flux-form solids convection without the control volume's predicted mass change
+        // (bc_sm v^{n+1}; it goes to the inertia): the sum of the face fluxes, which telescopes
+        b.convection_solids += (bc_sb[F] - bc_sd[F] * ve_s + bc_sm[F] * ve_s) * V;
+        // the outflow through the ends leaves with the face's velocity of its form: old (explicit), new (fallback)
+        const double vo_s = bc_fb[F] != 0.0 ? ve_s : vs_n[F];
+        b.convection_solids_bottom += (bc_ebi[F] - bc_ebo[F] * vo_s) * V;
+        b.convection_solids_top += (bc_eti[F] - bc_eto[F] * vo_s) * V;
         b.viscous_gas += (bv_gb[F] - bv_gd[F] * ve_g) * V;
         b.viscous_solids += (bv_sb[F] - bv_sd[F] * ve_s) * V;
         if (s_.viscous && j == 1) b.viscous_solids_bottom += mus_[cb] * (vs_[yf(i, 0)] - ve_s) * dx_ / dy_;
@@ -675,7 +715,7 @@ void Grid2D::momentum_step(double dt) {
         if (bulk && j + 1 == ny)  // + lambda_s div u_s of the top row
           b.viscous_solids_top +=
               lam_[ct] * ((vs_[yf(i, ny)] - ve_s) / dy_ + (us_n[xf(i + 1, ny - 1)] - us_n[xf(i, ny - 1)]) / dx_) * dx_;
-        b.inertia += (rg * ag * c0 * ve_g - bo_g[F] + rs * as * c0 * ve_s - bo_s[F]) * V;
+        b.inertia += (rg * ag * c0 * ve_g - bo_g[F] + rs * as * c0 * ve_s - bo_s[F] + bc_sm[F] * ve_s) * V;
         const double an = std::max(0.5 * (alpha_[cb] + alpha_[ct]), s_.alpha_floor);
         b.momentum += (rg * (1.0 - an) * ve_g + rs * an * ve_s) * V;
       }
@@ -695,7 +735,19 @@ void Grid2D::momentum_step(double dt) {
     I.viscous_gas += dt * b.viscous_gas, I.viscous_solids += dt * b.viscous_solids;
     I.inertia += dt * b.inertia, I.correction += dt * b.correction;
     I.viscous_solids_bottom += dt * b.viscous_solids_bottom, I.viscous_solids_top += dt * b.viscous_solids_top;
+    I.convection_solids_bottom += dt * b.convection_solids_bottom, I.convection_solids_top += dt * b.convection_solids_top;
     I.momentum = b.momentum;
+    // the horizontal solids convection over the internal x-faces (SolidsConvectionX2D)
+    SolidsConvectionX2D cx;
+    if (flux_conv)
+      for (int j = 0; j < ny; ++j)
+        for (int i = i_first; i < nx; ++i) {
+          const std::size_t F = xf(i, j);
+          const double u_new = us_[F], uo = bcx_fb[F] != 0.0 ? u_new : us_n[F];
+          cx.domain += (bcx_b[F] - bcx_d[F] * u_new + bcx_m[F] * u_new) * V;
+          cx.sides += (bcx_ewi[F] - bcx_ewo[F] * uo + bcx_eei[F] - bcx_eeo[F] * uo) * V;
+        }
+    conv_x_ = cx;
   }
 
   // the step's old level is the next step's n-1 (lagged-neighbour viscous correction)

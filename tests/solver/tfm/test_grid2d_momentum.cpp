@@ -174,3 +174,71 @@ TEST(TfmGrid2DMomentum, BulkViscosityKeepsTheBudgetClosed) {
     EXPECT_GE(w.min_alpha, -1e-6);
   }
 }
+
+namespace {
+
+/// A closed box (no inflow, solids walls all round; 0.04 m x 0.06 m, 8 x 12) holding solids at
+/// alpha_s 0.2-0.4 (a smooth non-uniform field) that start in a swirl of 0.2 m/s, both phases, the
+/// flux-form solids convection, the solids side walls no-slip or free-slip. Runs `steps` steps and
+/// returns the largest |domain sum - boundary flux| of the solids convection of a step over both
+/// momentum components, relative to the scale of the terms (rho_s alpha_mean U^2 width ny).
+double convection_telescoping_error(bool no_slip, bool periodic, int steps, double& smallest_scale) {
+  Grid2DSetup s;
+  s.nx = 8;
+  s.ny = 12;
+  s.width = 0.04;
+  s.height = 0.06;
+  s.u_inlet = 0.0;
+  s.solids_flux_convection = true;
+  s.solids_no_slip = no_slip;
+  s.periodic_x = periodic;
+  Grid2D g(s);
+  const double pi = std::acos(-1.0);
+  std::vector<double> a(std::size_t(s.nx * s.ny));
+  for (int j = 0; j < s.ny; ++j)
+    for (int i = 0; i < s.nx; ++i)
+      a[g.cell(i, j)] = 0.3 + 0.1 * std::sin(2 * pi * (i + 0.5) / s.nx) * std::cos(pi * (j + 0.5) / s.ny);
+  // the swirl psi = sin(pi x / w) sin(pi y / h): u = dpsi/dy, v = -dpsi/dx (zero normal velocity on the walls)
+  std::vector<double> u(std::size_t((s.nx + 1) * s.ny)), v(std::size_t(s.nx * (s.ny + 1)));
+  for (int j = 0; j < s.ny; ++j)
+    for (int i = 0; i <= s.nx; ++i)
+      u[std::size_t(i + (s.nx + 1) * j)] =
+          0.2 * std::sin(pi * i / s.nx) * std::cos(pi * (j + 0.5) / s.ny);
+  for (int j = 0; j <= s.ny; ++j)
+    for (int i = 0; i < s.nx; ++i)
+      v[std::size_t(i + s.nx * j)] = -0.2 * std::cos(pi * (i + 0.5) / s.nx) * std::sin(pi * j / s.ny);
+  g.initialise(a, std::vector<double>(a.size(), 1e-3), u, v, u, v);
+  double worst = 0;
+  smallest_scale = 1e300;
+  for (int k = 0; k < steps; ++k) {
+    g.step(1.0);
+    const double U = g.diagnostics().max_speed;
+    const double scale = s.rho_s * 0.3 * U * U * s.width * s.ny;
+    smallest_scale = std::min(smallest_scale, scale);
+    const MomentumBudget2D& b = g.momentum_budget();
+    const SolidsConvectionX2D& x = g.solids_convection_x();
+    worst = std::max(worst, std::abs(b.convection_solids - b.convection_solids_bottom - b.convection_solids_top) / scale);
+    worst = std::max(worst, std::abs(x.domain - x.sides) / scale);
+  }
+  return worst;
+}
+
+}  // namespace
+
+TEST(TfmGrid2DMomentum, FluxConvectionTelescopesInAClosedNoSlipBox) {
+  // The flux-form solids convection, summed over the control volumes of a face grid, is the
+  // momentum flux through the ends of that grid's domain (the first / last row or column of cell
+  // centres; the walls are not crossed): in each momentum component, every step, to round-off. The
+  // control volume's mass change (in - out) u^{n+1} belongs to the inertia (the change of the control
+  // volume's momentum), not to the convection: booked there (as before), the convection of this
+  // swirling box misses its boundary flux by 2.4 % of the scale of its terms (the sum of u dM/dt).
+  // No-slip and free-slip side walls, and x-periodic.
+  for (const bool no_slip : {true, false})
+    for (const bool periodic : {false, true}) {
+      if (periodic && !no_slip) continue;
+      double scale = 0;
+      const double err = convection_telescoping_error(no_slip, periodic, 40, scale);
+      EXPECT_GT(scale, 1e-3) << "the solids must move";
+      EXPECT_LT(err, 1e-12) << "no_slip " << no_slip << " periodic " << periodic;
+    }
+}

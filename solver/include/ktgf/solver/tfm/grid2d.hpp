@@ -242,20 +242,39 @@ struct Grid2DDiagnostics {
 /// upward). gas_pressure = -sum (p_t - p_b) dx = width x (bottom-row minus top-row mean pressure);
 /// weight = -sum (rho_g alpha_g' + rho_s alpha_s') g V (alpha_s' the face mean); solids_pressure =
 /// -sum (P_t - P_b) dx; convection and viscous the two phases' terms at the step's new velocities;
-/// inertia = sum rho alpha' D_t v V (the discrete time-derivative term of both phases); drag cancels
-/// between the phases. correction = inertia - (all the forces): what the solids-fraction correction
+/// inertia = sum rho alpha' D_t v V (the discrete time-derivative term of both phases); with the
+/// flux-form solids convection (solids_flux_convection) the solids part is the change of the control
+/// volume's momentum with the mass the step predicts, (M^{n+1} v^{n+1} - M^n v^n) / dt (BE; M^{n+1} =
+/// M^n + dt (in - out) of the convection's fluxes), and convection_solids the sum of the face fluxes
+/// alone, which telescopes (the mass change (in - out) v^{n+1} is not a flux: booked with the
+/// convection, as before, its domain sum was -1.6 % of the weight in the no-slip OpenFOAM-form bed,
+/// -sum v dM/dt of the unsteady bed, not a boundary flux); drag cancels between the phases. correction = inertia - (all the forces): what the solids-fraction correction
 /// (the implicit solids-pressure increment, at fixed mixture flux) adds; momentum = sum (rho_g alpha_g'
 /// v_g + rho_s alpha_s' v_s) V at the end of the step [kg s^-1]. viscous_solids_bottom / _top: the
 /// part of viscous_solids through the bottom / top boundary of the control volumes (the solids normal
 /// viscous stress at the bottom / top row centres, the taps); the rest is the side walls' shear.
 /// With closures.bulk_viscosity, viscous_solids holds the bulk stress too (d/dy (lambda_s div u_s), as
 /// the step discretises it) and the taps its normal stress lambda_s div u_s at the row centres.
+/// convection_solids_bottom / _top: the solids momentum flux the flux-form convection
+/// (solids_flux_convection) carries through the bottom / top boundary of the control volumes (the
+/// bottom / top row centres; > 0 upward momentum entering): its domain sum convection_solids
+/// telescopes to their sum (to round-off; also along a wall, which the fluxes do not cross).
 /// Grid2D keeps the last step's terms and their time integrals since initialise() (integral: each term
 /// times dt; momentum: the value at the end).
 struct MomentumBudget2D {
   double gas_pressure = 0, weight = 0, solids_pressure = 0, convection_gas = 0, convection_solids = 0,
          viscous_gas = 0, viscous_solids = 0, inertia = 0, correction = 0, momentum = 0,
-         viscous_solids_bottom = 0, viscous_solids_top = 0;
+         viscous_solids_bottom = 0, viscous_solids_top = 0, convection_solids_bottom = 0,
+         convection_solids_top = 0;
+};
+
+/// The horizontal solids momentum convection of the last step (solids_flux_convection; else zeros)
+/// per unit depth [N m^-1]: `domain` the sum of the flux-form convective force over the internal
+/// x-faces (as MomentumBudget2D books convection_solids), `sides` the momentum flux through the
+/// boundary of their control volumes (the centres of the first and last cell columns; 0 with
+/// periodic_x). A conservative form has domain == sides to round-off.
+struct SolidsConvectionX2D {
+  double domain = 0, sides = 0;
 };
 
 /// Symmetric 5-point operator on an nx x ny grid: diag[c], east[c] couples c and c+1, north[c]
@@ -320,6 +339,8 @@ class Grid2D {
   /// Mixture vertical momentum budget of the last step, and its time integral since initialise().
   [[nodiscard]] const MomentumBudget2D& momentum_budget() const { return budget_; }
   [[nodiscard]] const MomentumBudget2D& momentum_budget_integral() const { return budget_int_; }
+  /// Horizontal solids convection of the last step and its boundary flux (SolidsConvectionX2D).
+  [[nodiscard]] const SolidsConvectionX2D& solids_convection_x() const { return conv_x_; }
   /// Width-averaged pressure of cell row j [Pa].
   [[nodiscard]] double row_pressure(int j) const;
   /// Width-averaged solids fraction of row j [1].
@@ -383,6 +404,7 @@ class Grid2D {
   std::vector<double> tsink_, tsrc_, tkap_;  // per-cell theta coefficients
   Grid2DSources src_;
   MomentumBudget2D budget_, budget_int_;
+  SolidsConvectionX2D conv_x_;
   std::vector<double> ug_m1_, us_m1_, vg_m1_, vs_m1_;  // velocities at the start of the previous step
   Stencil5 vx_, vy_;     // solids_viscous_implicit: the x- and y-face solids systems
   Pcg5 vpcg_;            // their solver
