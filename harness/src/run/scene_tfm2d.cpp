@@ -148,6 +148,8 @@ bool run_tfm_bubbling_bed(Context& ctx, json& results, json& checks) {
   else if (sv != "lagged")
     throw Error(fmt::format("solids_viscous: '{}' is not one of implicit (neighbours implicit, one face solve per "
                             "face grid, incremental projection), lagged (neighbours explicit)", sv));
+  // packing limit of the continuity (Grid2DSetup::packing_limiter): false reproduces the unbounded form
+  s.packing_limiter = cfg.at("packing_limiter").get<bool>();
   if (s.alpha_min_friction >= s.alpha_max) throw Error("alpha_min_friction: must be < alpha_max");
   if (!(s.rho_s > s.rho_g)) throw Error("rho_s: must exceed rho_g");
   s.closures = closures_2d(cfg.at("closures"), cfg);
@@ -216,6 +218,7 @@ bool run_tfm_bubbling_bed(Context& ctx, json& results, json& checks) {
   std::size_t nsamp = 0;
   double theta_iter_sum = 0;  // Picard passes of the last step before each sample (theta transport)
   double amin = 1, amax = 0, max_div = 0, worst_drift = 0;
+  std::size_t n_limited = 0, n_rows = 0;  // samples whose last step hit the packing limit, all samples
   const double t0 = now_s();
   const std::clock_t cpu0 = std::clock();
   bool complete = true;
@@ -238,6 +241,7 @@ bool run_tfm_bubbling_bed(Context& ctx, json& results, json& checks) {
     amin = std::min(amin, d.min_alpha);
     amax = std::max(amax, d.max_alpha);
     max_div = std::max(max_div, d.max_divergence);
+    n_limited += d.packing_limited_faces > 0, ++n_rows;
     const double h = stats.height_of(g.alpha_s());
     ctx.series.row({g.time(), dp(), weight(), h, d.mean_theta, drift, d.min_alpha, d.max_alpha,
                     double(d.pressure_iterations), stats.height_solids_fraction_of(g.alpha_s()),
@@ -319,6 +323,8 @@ bool run_tfm_bubbling_bed(Context& ctx, json& results, json& checks) {
   results["solids_mass_drift_max"] = worst_drift;
   results["min_alpha_s"] = amin;
   results["max_alpha_s"] = amax;
+  // the share of samples whose last step scaled solids fluxes at alpha_max (packing_limiter)
+  results["packing_limited_sample_fraction"] = n_rows ? double(n_limited) / double(n_rows) : 0.0;
   results["max_projection_residual"] = max_div;
   {
     // time-mean mixture vertical momentum budget over the statistics window (MomentumBudget2D),
@@ -429,6 +435,8 @@ SceneKind tfm_bubbling_bed_scene() {
   // 0.02 % of the weight); "plain" alpha_s u.grad u leaves +2.2 % (30 x 200) of non-conservation
   d["solids_convection"] = "flux";
   d["solids_viscous"] = "lagged";
+  // true: the continuity's solids fluxes are limited at alpha_max (grid2d_packing.cpp); false: unbounded
+  d["packing_limiter"] = true;
   // "difference" (conservative, telescopes); "slope": OpenFOAM's non-conservative p_s' grad alpha_s
   d["solids_pressure_form"] = "difference";
   d["t_end"] = 6.0;

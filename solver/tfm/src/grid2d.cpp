@@ -260,6 +260,7 @@ Grid2DDiagnostics Grid2D::diagnostics() const {
   d.theta_iterations = last_t_iter_;
   d.theta_linear_iterations = last_tl_iter_;
   d.viscous_iterations = last_v_iter_;
+  d.packing_limited_faces = last_pk_faces_;
   return d;
 }
 

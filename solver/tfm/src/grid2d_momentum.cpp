@@ -668,6 +668,7 @@ void Grid2D::momentum_step(double dt) {
       vs_[F] += dvs;
       vg_[F] -= asy[F] * dvs / agy[F];
     }
+  last_pk_faces_ = s_.packing_limiter ? limit_packing(dte, asx, agx, asy, agy, dal) : 0;
   for (std::size_t c = 0; c < nc; ++c) alpha_[c] += dal[c];
   if (per)
     for (int j = 0; j < ny; ++j) {  // the east copy of the periodic face

@@ -30,12 +30,15 @@ TEST(TfmBubblingBed, FluxFormNearEmptyFacesDoNotCollapseTheStep) {
 
 // A run that becomes non-finite stops with what it measured (the standard: a crash mid-run leaves
 // earlier output intact): before, the scene threw and the whole run, series and statistics, was lost
-// (the 30 x 200 default bed at t = 4.97 s of 6). A 100 m/s inlet into a 4 x 12 box blows up in ~0.05 s.
+// (the 30 x 200 default bed at t = 4.97 s of 6). A 100 m/s inlet into a 4 x 12 box blows up in ~0.05 s
+// with the unbounded continuity (packing_limiter false: alpha_s passes alpha_max within 0.01 s and
+// reaches 1.5 by 0.05 s; with the packing limit the same box stays finite to 0.8 s).
 TEST(TfmBubblingBed, NonFiniteRunStopsAndKeepsItsStatistics) {
   const double t_end = 0.8;
   const harness::RunOutput out = harness::run_scene(harness::resolve_scene(
       {{"scene", "tfm_bubbling_bed"}, {"width", 0.0375}, {"height", 0.25}, {"bed_height", 0.125}, {"nx", 4},
-       {"ny", 12}, {"t_end", t_end}, {"t_start_stats", 0.01}, {"probe_heights", {0.05}}, {"u_inlet", 100.0}}));
+       {"ny", 12}, {"t_end", t_end}, {"t_start_stats", 0.01}, {"probe_heights", {0.05}}, {"u_inlet", 100.0},
+       {"packing_limiter", false}}));
   const auto& s = out.summary;
   EXPECT_FALSE(s["complete"].get<bool>());
   EXPECT_FALSE(s["all_checks_pass"].get<bool>());

@@ -27,7 +27,10 @@
 //      mixture flux is held fixed, u_s changes by -c_f grad(G dalpha) and u_g compensates; the
 //      system (I + L G) dalpha = r (L the weighted Laplacian) is solved as the SPD system
 //      (I + G^1/2 L G^1/2) z = G^1/2 r, dalpha = r - L G^1/2 z, by the same PCG.
-//   5. alpha_s += dalpha (conservative: the face fluxes alpha_s' u_s telescope); theta from the
+//   5. packing limit (packing_limiter, grid2d_packing.cpp): where a cell would end above alpha_max,
+//      its inflowing solids face fluxes are scaled down to fill it to alpha_max (the donors keep the
+//      rest, the gas takes the difference at fixed mixture flux); no cell above it: untouched.
+//   6. alpha_s += dalpha (conservative: the face fluxes alpha_s' u_s telescope); theta from the
 //      local balance of production and dissipation ("algebraic"), or from its transport equation
 //      ("transport", theta_transport() below).
 //
@@ -205,6 +208,14 @@ struct Grid2DSetup {
   /// D dt per face, D the sum of the neighbour coefficients, with the lag correction of the flux
   /// form). See grid2d_momentum.cpp and grid2d_facesolve.cpp. The gas viscous term stays lagged.
   bool solids_viscous_implicit = false;
+  /// Packing limit of the continuity (issue 5; grid2d_packing.cpp): where a cell would end a step
+  /// above alpha_max, its inflowing solids face fluxes are scaled down so that it ends at alpha_max
+  /// (the donors keep the rest: conservative; MULES with psi_max = alpha_max, as twoPhaseEulerFoam
+  /// bounds its phase fraction by alphaMax), the gas velocity of a limited face compensating at fixed
+  /// mixture flux. A step in which no cell would exceed alpha_max is untouched. false: unbounded (the
+  /// former continuity; alpha_s may exceed alpha_max where the solids-pressure slope is finite there,
+  /// e.g. Johnson-Jackson with alpha_delta_min > 0).
+  bool packing_limiter = true;
   double pressure_tol = 1e-10;      ///< PCG: relative residual of the pressure equation [1]
   PressureSolver pressure_solver = PressureSolver::multigrid;  ///< pressure + correction: MG-PCG or MIC(0)-PCG
   ThetaMode theta_mode = ThetaMode::algebraic;  ///< granular temperature: algebraic or transport
@@ -234,6 +245,7 @@ struct Grid2DDiagnostics {
   int theta_iterations = 0;    ///< Picard passes of the last theta transport solve
   int theta_linear_iterations = 0;  ///< conduction-solve (PCG) iterations of the last step, all passes
   int viscous_iterations = 0;  ///< PCG iterations of the last step's implicit solids viscous solves
+  int packing_limited_faces = 0;  ///< solids face fluxes the packing limit scaled down in the last step
 };
 
 /// Vertical momentum budget of the mixture (gas + solids) over the control volumes of the internal
@@ -373,6 +385,11 @@ class Grid2D {
   /// Wall factor of the x-velocity at the bottom/top walls (moving_walls): 2 no-slip, 0 free slip or JJ.
   [[nodiscard]] double y_wall_factor(bool solids) const;
   void theta_transport(double dt);
+  /// The packing limit of the step's continuity (Grid2DSetup::packing_limiter, grid2d_packing.cpp):
+  /// scales the inflows of cells that would exceed alpha_max, updates dal and the face velocities;
+  /// returns the number of faces limited (0: untouched).
+  int limit_packing(double dte, const std::vector<double>& asx, const std::vector<double>& agx,
+                    const std::vector<double>& asy, const std::vector<double>& agy, std::vector<double>& dal);
 
   Grid2DSetup s_;
   double dx_, dy_;
@@ -412,6 +429,8 @@ class Grid2D {
   std::vector<double> vrhs_, vsol_, vax_;  // their scratch
   std::vector<double> p_m1_;  // incremental projection: the pressure at the start of the previous step
   int last_v_iter_ = 0;  // PCG iterations of the last step's face solves (x + y)
+  int last_pk_faces_ = 0;  // faces the packing limit scaled in the last step
+  std::vector<double> pkfx_, pkfy_, pklx_, pkly_, pkan_, pkdd_;  // packing-limit scratch (grid2d_packing.cpp)
 };
 
 }  // namespace ktgf::solver::tfm

@@ -1,0 +1,137 @@
+// The packing limit of the 2D bed's continuity (Grid2DSetup::packing_limiter, grid2d_packing.cpp;
+// issue 5: 0 <= alpha_s <= alpha_max). A closed box in which the solids settle into a packed bed whose
+// weight the capped Johnson-Jackson frictional pressure cannot carry below alpha_max, so the unbounded
+// continuity packs the bottom above alpha_max; the limited one keeps alpha_s <= alpha_max at every
+// step with the solids mass conserved to round-off. Independent references: the bound itself and the
+// mass; no value of the solver is pinned.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "ktgf/solver/tfm/grid2d.hpp"
+
+using namespace ktgf;
+using namespace ktgf::solver::tfm;
+
+namespace {
+
+constexpr double kDeltaMin = 0.05;  // OpenFOAM's alphaDeltaMin (RAS/fluidisedBed)
+
+// closed box (no inlet) 0.03 m x 0.4 m, 6 x 40 cells; alpha_s = 0.5 (seeded +-0.01) up to 0.3 m;
+// Johnson-Jackson frictional pressure and viscosity with the alpha_delta_min cap
+Grid2DSetup settling_box() {
+  Grid2DSetup s;
+  s.nx = 6;
+  s.ny = 40;
+  s.width = 0.03;
+  s.height = 0.4;
+  s.u_inlet = 0.0;
+  frictional::JohnsonJacksonPressure jj;
+  jj.alpha_delta_min = kDeltaMin;
+  s.closures.base.friction_pressure = jj;
+  frictional::JohnsonJacksonViscosity v;
+  v.pressure = jj;
+  s.closures.friction_viscosity = v;
+  return s;
+}
+
+std::vector<double> settling_bed(const Grid2D& g) {
+  std::vector<double> a(std::size_t(g.nx() * g.ny()), 0.0);
+  for (int j = 0; j < 30; ++j)
+    for (int i = 0; i < g.nx(); ++i) a[g.cell(i, j)] = 0.5 + 0.01 * (((i * 7 + j * 3) % 3) - 1);
+  return a;
+}
+
+struct SettleRun {
+  double max_alpha = 0, min_alpha = 1, worst_drift = 0, max_div = 0;
+  int limited_samples = 0;
+};
+
+SettleRun settle(Grid2DSetup s, double t_end) {
+  Grid2D g(s);
+  g.initialise(settling_bed(g), 1e-4);
+  const double m0 = g.diagnostics().solids_mass;
+  SettleRun r;
+  for (int k = 1; g.time() < t_end - 1e-12; ++k) {
+    g.run_until(std::min(t_end, 0.01 * k));
+    const auto d = g.diagnostics();
+    r.max_alpha = std::max(r.max_alpha, d.max_alpha);
+    r.min_alpha = std::min(r.min_alpha, d.min_alpha);
+    r.worst_drift = std::max(r.worst_drift, std::abs(d.solids_mass / m0 - 1));
+    r.max_div = std::max(r.max_div, d.max_divergence);
+    r.limited_samples += d.packing_limited_faces > 0;
+  }
+  return r;
+}
+
+}  // namespace
+
+TEST(TfmGrid2DPacking, CappedFrictionCannotCarryTheSettledBed_HandCalculation) {
+  // Why the box must overshoot without the limit (hand calculation, independent of the solver):
+  // the solids volume per area is 0.5 x 0.3 m = 0.15 m, its buoyant weight at the bottom
+  // 0.15 (2500 - 1.16) 9.80665 = 3675 Pa. The capped p_f = Fr (a - a_min)^n / max(a_max - a, delta)^p
+  // at alpha_max: 0.05 x 0.12^2 / 0.05^5 = 0.05 x 0.0144 / 3.125e-7 = 2304 Pa (the kinetic pressure
+  // of a settled bed, theta -> 0, adds nothing), so a static bed needs p_f = 3675 Pa at
+  // a = 0.5 + sqrt(3675 x 3.125e-7 / 0.05) = 0.5 + 0.1516 = 0.652 > 0.62.
+  const frictional::JohnsonJacksonPressure jj{0.05, 2.0, 5.0, kDeltaMin};
+  frictional::Args<double> x;
+  x.alpha_min = 0.5;
+  x.alpha_max = 0.62;
+  x.alpha_s = 0.62 - 1e-9;
+  EXPECT_NEAR(jj(x), 2304.0, 0.01);
+  const double weight = 0.5 * 0.3 * (2500.0 - 1.16) * 9.80665;
+  EXPECT_NEAR(weight, 3675.8, 0.05);  // 0.15 x 2498.84 = 374.826; x 9.80665 = 3675.79
+  EXPECT_GT(0.5 + std::sqrt(weight * std::pow(kDeltaMin, 5) / 0.05), 0.62 + 0.03);
+}
+
+TEST(TfmGrid2DPacking, SettledBedStaysBelowAlphaMaxWithMassConserved) {
+  Grid2DSetup s = settling_box();
+  const SettleRun on = settle(s, 1.0);
+  EXPECT_LE(on.max_alpha, s.alpha_max) << on.max_alpha - s.alpha_max;  // the bound, at every sample
+  EXPECT_GT(on.max_alpha, s.alpha_max - 1e-3);     // the bed did reach the packing limit
+  EXPECT_GE(on.min_alpha, -1e-7);
+  EXPECT_LT(on.worst_drift, 1e-13);                // the limit moves no mass in or out
+  EXPECT_LT(on.max_div, 1e-8);                     // the gas took the difference: div F = 0 holds
+  EXPECT_GT(on.limited_samples, 0);
+  // the former (unbounded) continuity packs the same box above alpha_max: the test has power
+  s.packing_limiter = false;
+  const SettleRun off = settle(s, 1.0);
+  EXPECT_GT(off.max_alpha, s.alpha_max + 5e-3);
+  EXPECT_LT(off.worst_drift, 1e-13);
+}
+
+TEST(TfmGrid2DPacking, PeriodicBoxStaysBelowAlphaMax) {
+  // the same box x-periodic (the limit's fluxes wrap across the periodic face)
+  Grid2DSetup s = settling_box();
+  s.periodic_x = true;
+  const SettleRun on = settle(s, 0.6);
+  EXPECT_LE(on.max_alpha, s.alpha_max);
+  EXPECT_LT(on.worst_drift, 1e-13);
+  EXPECT_GT(on.limited_samples, 0);
+}
+
+TEST(TfmGrid2DPacking, UntouchedWhereTheBoundIsNotActive) {
+  // a bubbling box that stays below alpha_max: limit on and off give bit-identical fields
+  Grid2DSetup s;
+  s.nx = 10, s.ny = 40, s.width = 0.05, s.height = 0.2, s.u_inlet = 0.3;
+  auto run = [&](bool limit) {
+    Grid2DSetup t = s;
+    t.packing_limiter = limit;
+    Grid2D g(t);
+    std::vector<double> a(std::size_t(10 * 40), 0.0);
+    for (int j = 0; j < 20; ++j)
+      for (int i = 0; i < 10; ++i) a[g.cell(i, j)] = 0.55 - 0.01 * ((i * 7 + j * 3) % 5);
+    g.initialise(a, 1e-4);
+    g.run_until(0.2);
+    EXPECT_LT(g.diagnostics().max_alpha, s.alpha_max);
+    std::vector<double> out = g.alpha_s();
+    out.insert(out.end(), g.v_s().begin(), g.v_s().end());
+    out.insert(out.end(), g.v_g().begin(), g.v_g().end());
+    return out;
+  };
+  const auto a = run(true), b = run(false);
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t k = 0; k < a.size(); ++k) ASSERT_EQ(a[k], b[k]) << k;
+}
