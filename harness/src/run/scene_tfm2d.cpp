@@ -137,6 +137,8 @@ bool run_tfm_bubbling_bed(Context& ctx, json& results, json& checks) {
     throw Error(fmt::format("solids_convection: '{}' is not one of flux (upwind in the solids fluxes, explicit "
                             "conservative), flux_implicit (the same, implicit in the face's own velocity), plain",
                             sc));
+  // the flux form's old-level solids momentum with the previous step's predicted face mass (grid2d.hpp)
+  s.solids_carried_mass = cfg.at("solids_carried_mass").get<bool>();
   // OpenFOAM compatibility: the solids-pressure face force as the mean slope times the jump of alpha_s
   if (const auto pf = cfg.at("solids_pressure_form").get<std::string>(); pf == "slope")
     s.solids_pressure_slope_form = true;
@@ -437,6 +439,7 @@ SceneKind tfm_bubbling_bed_scene() {
   d["solids_viscous"] = "lagged";
   // true: the continuity's solids fluxes are limited at alpha_max (grid2d_packing.cpp); false: unbounded
   d["packing_limiter"] = true;
+  d["solids_carried_mass"] = false;
   // "difference" (conservative, telescopes); "slope": OpenFOAM's non-conservative p_s' grad alpha_s
   d["solids_pressure_form"] = "difference";
   d["t_end"] = 6.0;

@@ -82,6 +82,8 @@ void Grid2D::momentum_step(double dt) {
   // unchanged. What is left of the non-conservation, inertia - convection - d(momentum)/dt = +0.19-
   // 0.20 % in all three runs, is the one-step lag: the control volumes' predicted mass (fluxes of the
   // step's start velocities) differs from the continuity's (its end velocities) by dt div(alpha' dv).
+  // Grid2DSetup::solids_carried_mass (off by default) removes it: the next step starts from the
+  // predicted mass's momentum.
   // Time level (issue 5; detail::FluxConv): the former form, implicit in the face's own velocity and
   // explicit in the upstream ones (solids_flux_explicit = false, scene key flux_implicit), solves
   // (1 + sigma) d_t u + u.grad u with sigma = Q dt / (alpha_s d) ~ the Courant number, so at a fixed
@@ -196,6 +198,18 @@ void Grid2D::momentum_step(double dt) {
        &bc_eto = buf(nyf);
   auto &bcx_b = buf(nxf), &bcx_d = buf(nxf), &bcx_m = buf(nxf), &bcx_fb = buf(nxf), &bcx_ewi = buf(nxf),
        &bcx_ewo = buf(nxf), &bcx_eei = buf(nxf), &bcx_eeo = buf(nxf);
+  // Grid2DSetup::solids_carried_mass (flux form, backward Euler): the old-level solids momentum of a
+  // face is the one the previous step conserved, its predicted control-volume mass (mc*_) times u^n,
+  // where that mass is within [1/2, 2] of the face's alpha_s and alpha_s >= 0.01 (else alpha_s'
+  // mean, as without the option); mp*: this step's predicted masses (per rho_s)
+  const bool carry = flux_conv && s_.solids_carried_mass && !bdf2;
+  const bool have_carry = carry && have_prev_ && mcx_.size() == nxf && mcy_.size() == nyf;
+  auto carried = [&](const std::vector<double>& mc, std::size_t F, double as) {
+    if (!have_carry || as < 0.01) return as;
+    const double m = mc[F];
+    return m >= 0.5 * as && m <= 2.0 * as ? m : as;
+  };
+  auto &mpx = buf(nxf), &mpy = buf(nyf);
   auto end_flux = [&](double q, double d, double u_up, double& in, double& out) {
     if (q > 0) in += rs * q / d * u_up;
     else out -= rs * q / d;
@@ -247,7 +261,8 @@ void Grid2D::momentum_step(double dt) {
       const double as = std::max(0.5 * (alpha_[cl] + alpha_[cr]), s_.alpha_floor), ag = 1.0 - as;
       const double beta = 0.5 * (beta_[cl] + beta_[cr]);
       double a_g = rg * ag * c0 + beta, a_s = rs * as * c0 + beta;
-      double b_g = rg * ag * told(ug_, ug_prev_, F), b_s = rs * as * told(us_, us_prev_, F) - dps(cl, cr) / dx_;
+      const double asc = carried(mcx_, F, as);
+      double b_g = rg * ag * told(ug_, ug_prev_, F), b_s = rs * asc * told(us_, us_prev_, F) - dps(cl, cr) / dx_;
       if (inc) {  // incremental projection: the old gas pressure gradient
         const double gp = (pe[cr] - pe[cl]) / dx_;
         b_g -= ag * gp, b_s -= as * gp;
@@ -282,6 +297,7 @@ void Grid2D::momentum_step(double dt) {
         b_s += rs * b;
         bcx_b[F] = rs * b, bcx_d[F] = rs * d, bcx_m[F] = rs * (fc.w_in - fc.w_out);
         bcx_fb[F] = fc.explicit_taken(as * c0, flux_explicit) ? 0.0 : 1.0;
+        if (carry) mpx[F] = as + d / c0;
         if (!per && i == 1) end_flux(qw, dx_, us_[xf(0, j)], bcx_ewi[F], bcx_ewo[F]);
         if (!per && i + 1 == nx) end_flux(qe, dx_, us_[xf(nx, j)], bcx_eei[F], bcx_eeo[F]);
       }
@@ -368,13 +384,16 @@ void Grid2D::momentum_step(double dt) {
       const double beta = 0.5 * (beta_[cb] + beta_[ct]);
       double a_g = rg * ag * c0 + beta, a_s = rs * as * c0 + beta;
       double b_g = rg * ag * (told(vg_, vg_prev_, F) - s_.g);
-      double b_s = rs * as * (told(vs_, vs_prev_, F) - s_.g) - (top ? 0.0 : dps(cb, ct) / dy_);
+      const double asc = top ? as : carried(mcy_, F, as);
+      double b_s = (asc != as ? rs * asc * told(vs_, vs_prev_, F) - rs * as * s_.g
+                              : rs * as * (told(vs_, vs_prev_, F) - s_.g)) -
+                   (top ? 0.0 : dps(cb, ct) / dy_);
       if (inc) {  // incremental projection: the old gas pressure gradient (top: p = 0 on the face)
         const double gp = top ? (0.0 - pe[cb]) / (0.5 * dy_) : (pe[ct] - pe[cb]) / dy_;
         b_g -= ag * gp, b_s -= top ? 0.0 : as * gp;
       }
       bo_g[F] = rg * ag * told(vg_, vg_prev_, F);
-      bo_s[F] = rs * as * told(vs_, vs_prev_, F);
+      bo_s[F] = rs * asc * told(vs_, vs_prev_, F);
       if (have_src) {
         if (!sr.gas_y.empty()) b_g += sr.gas_y[F];
         if (!sr.solids_y.empty() && !top) b_s += sr.solids_y[F];
@@ -414,6 +433,7 @@ void Grid2D::momentum_step(double dt) {
           bc_sb[F] = rs * b;
           bc_sm[F] = rs * (fc.w_in - fc.w_out);
           bc_fb[F] = fc.explicit_taken(as * c0, flux_explicit) ? 0.0 : 1.0;
+          if (carry) mpy[F] = as + d / c0;
           if (j == 1) end_flux(qs, dy_, vs_[yf(i, 0)], bc_ebi[F], bc_ebo[F]);
           if (j + 1 == ny) end_flux(qn, dy_, vs_[yf(i, ny)], bc_eti[F], bc_eto[F]);
         }
@@ -751,6 +771,7 @@ void Grid2D::momentum_step(double dt) {
     conv_x_ = cx;
   }
 
+  if (carry) std::swap(mcx_, mpx), std::swap(mcy_, mpy);
   // the step's old level is the next step's n-1 (lagged-neighbour viscous correction)
   std::swap(ug_m1_, ug_n), std::swap(us_m1_, us_n), std::swap(vg_m1_, vg_n), std::swap(vs_m1_, vs_n);
 

@@ -31,7 +31,7 @@ struct Window {
 /// Runs the small bubbling box (0.05 m x 0.2 m, 10 x 40, d_p 0.3 mm, U = 0.3 m/s ~ 4 U_mf, bed
 /// 0.1 m at 0.55 with a seeded perturbation) and integrates the budget over [t0, t1].
 Window bubbling_box(bool flux, double t0, double t1, bool periodic = false, bool viscous_implicit = false,
-                    bool bulk = false) {
+                    bool bulk = false, bool carried_mass = false) {
   Grid2DSetup s;
   s.nx = 10;
   s.ny = 40;
@@ -41,6 +41,7 @@ Window bubbling_box(bool flux, double t0, double t1, bool periodic = false, bool
   s.solids_flux_convection = flux;
   s.periodic_x = periodic;
   s.solids_viscous_implicit = viscous_implicit;
+  s.solids_carried_mass = carried_mass;
   if (bulk) s.closures.bulk_viscosity = bulk_viscosity::Lun{};
   Grid2D g(s);
   std::vector<double> a(std::size_t(s.nx * s.ny), 0.0);
@@ -71,6 +72,8 @@ Window bubbling_box(bool flux, double t0, double t1, bool periodic = false, bool
   w.b.viscous_solids = d(&MomentumBudget2D::viscous_solids);
   w.b.viscous_solids_bottom = d(&MomentumBudget2D::viscous_solids_bottom);
   w.b.viscous_solids_top = d(&MomentumBudget2D::viscous_solids_top);
+  w.b.convection_solids_bottom = d(&MomentumBudget2D::convection_solids_bottom);
+  w.b.convection_solids_top = d(&MomentumBudget2D::convection_solids_top);
   w.b.inertia = d(&MomentumBudget2D::inertia);
   w.b.correction = d(&MomentumBudget2D::correction);
   w.b.momentum = d(&MomentumBudget2D::momentum);
@@ -241,4 +244,31 @@ TEST(TfmGrid2DMomentum, FluxConvectionTelescopesInAClosedNoSlipBox) {
       EXPECT_GT(scale, 1e-3) << "the solids must move";
       EXPECT_LT(err, 1e-12) << "no_slip " << no_slip << " periodic " << periodic;
     }
+}
+
+TEST(TfmGrid2DMomentum, CarriedMassRemovesTheMassFluxLag) {
+  // With the flux form, the change of the total momentum is not the inertia (the sum of the
+  // control volumes' momentum changes) but differs by the one-step lag of the mass fluxes: the
+  // control volume's predicted mass (the fluxes of the step's start velocities) is not the
+  // continuity's (its end velocities), and the next step starts from the continuity's.
+  // solids_carried_mass starts it from the predicted one, so the carried momentum telescopes in
+  // time: over the window only the bounded difference of the two momenta at its ends, the faces
+  // below alpha_s 0.01 (which keep alpha_s) and the gas's own lag (its plain convection) are left.
+  // (inertia - convection - d(momentum)/dt, the older measure, also holds minus the genuine momentum
+  // flux through the bottom and top row centres, which the convection now is.)
+  const Window lag = bubbling_box(true, 0.3, 1.5);
+  const Window carried = bubbling_box(true, 0.3, 1.5, false, false, false, true);
+  auto rate_minus_inertia = [](const Window& w) { return (w.b.momentum - w.b.inertia) / (w.weight * w.T); };
+  const double n_lag = rate_minus_inertia(lag), n_carried = rate_minus_inertia(carried);
+  EXPECT_GT(std::abs(n_lag), 1e-3) << n_lag;  // the lag: measured -3.0e-3
+  EXPECT_LT(std::abs(n_carried), 1e-4) << n_carried;  // measured -3.2e-5
+  EXPECT_LT(std::abs(n_carried), 0.05 * std::abs(n_lag)) << n_carried << " vs " << n_lag;
+  const MomentumBudget2D& b = carried.b;
+  const double W = carried.weight * carried.T;
+  EXPECT_NEAR(b.inertia, b.gas_pressure + b.weight + b.solids_pressure + b.convection_gas + b.convection_solids +
+                             b.viscous_gas + b.viscous_solids + b.correction,
+              1e-12 * W);
+  EXPECT_NEAR(b.convection_solids, b.convection_solids_bottom + b.convection_solids_top, 1e-12 * W);
+  EXPECT_NEAR(carried.dp_mean / (carried.weight / 0.05), 1.0, 0.02);
+  EXPECT_GE(carried.min_alpha, -1e-6);
 }

@@ -201,6 +201,17 @@ struct Grid2DSetup {
   /// form: a pseudo-inertia sigma = Q dt / (alpha_s d) of the order of the Courant number, so an
   /// unsteady run at fixed Courant does not converge). See grid2d_momentum.cpp.
   bool solids_flux_explicit = true;
+  /// Flux-form solids convection with backward Euler: the old-level solids momentum of a face is the
+  /// one the previous step conserved, M_pred^n u^n (M_pred = M + dt (in - out), the control volume's
+  /// predicted mass, from the fluxes of the step's start velocities), instead of M(alpha_s^n) u^n
+  /// (false). The continuity moves the mass with the step's end velocities, so the two masses differ
+  /// by dt div(alpha' (u^{n+1} - u^n)) and without it that one-step lag is a momentum source,
+  /// d(momentum)/dt - inertia in MomentumBudget2D: -0.21 % of the weight in tfm_bubbling_bed_openfoam
+  /// (1-2 s; -0.12 % with dt_max halved, first order in dt), -0.19 % in tfm_bubbling_bed (1.5-2 s).
+  /// With it the carried momentum telescopes in time: -0.002 % / -0.0005 %, dp / weight 0.9868 ->
+  /// 0.9920 and 0.9826 -> 0.9778 (both within their batch-means errors, 1.5 % / 0.5 %). Only where
+  /// alpha_s >= 0.01 and M_pred / M in [1/2, 2] (else M); ignored with BDF2. Off by default.
+  bool solids_carried_mass = false;
   /// Solids viscous Laplacian div(mu_s grad u_s) fully implicit (true: one symmetric 5-point solve of
   /// the solids velocities per face grid with the drag elimination folded in, and an incremental
   /// projection: the predictor carries the old pressure gradient, the correction the increment) or
@@ -427,6 +438,7 @@ class Grid2D {
   Pcg5 vpcg_;            // their solver
   std::vector<std::size_t> vfx_, vfy_;  // unknown index -> face index
   std::vector<double> vrhs_, vsol_, vax_;  // their scratch
+  std::vector<double> mcx_, mcy_;  // solids_carried_mass: the last step's predicted face masses (per rho_s)
   std::vector<double> p_m1_;  // incremental projection: the pressure at the start of the previous step
   int last_v_iter_ = 0;  // PCG iterations of the last step's face solves (x + y)
   int last_pk_faces_ = 0;  // faces the packing limit scaled in the last step
