@@ -73,6 +73,16 @@ def main():
                 break
             fields.append({"metric": f"alpha_s mean at y = {op[j]['y']:.4f} m", "ktgf": a_k, "openfoam": a_o,
                            "relative_difference": (a_k - a_o) / a_o if a_o else None})
+    # the time-mean bed alpha_s across the width (columns i and nx-1-i averaged), every other column:
+    # where the bubbles rise (a dilute column) and how dense the wall layers are
+    kl, ol = ks.get("lateral_profile_bed", []), os_.get("lateral_profile_bed", [])
+    if kl and len(kl) == len(ol):
+        n = len(ol)
+        for i in range(0, (n + 1) // 2, 2):
+            a_k = 0.5 * (kl[i]["alpha_s_mean"] + kl[n - 1 - i]["alpha_s_mean"])
+            a_o = 0.5 * (ol[i]["alpha_s_mean"] + ol[n - 1 - i]["alpha_s_mean"])
+            fields.append({"metric": f"bed alpha_s at x = {ol[i]['x']:.4f} m (mirrored)", "ktgf": a_k, "openfoam": a_o,
+                           "relative_difference": (a_k - a_o) / a_o if a_o else None})
     print(f"{'metric':36s} {'ktgf':>22s} {'OpenFOAM':>22s} {'diff':>8s}  within 2 scatters")
     for r in rows:
         print(f"{r['metric']:36s} {r['ktgf']:11.5g} ± {r['ktgf_scatter']:<8.2g} {r['openfoam']:11.5g} ± "

@@ -18,7 +18,7 @@ import bedstats as bs
 NX, NY, H, W = 30, 200, 1.0, 0.15
 STARTUP = float(os.environ.get("KTGF_OF_STARTUP", "0.5"))  # s discarded as start-up (bed expansion transient)
 SAMPLE_DT = 1e-3  # s, ktgf's tfm_bubbling_bed sample_dt
-DY = H / NY
+DX, DY = W / NX, H / NY
 
 case, end_time, out = sys.argv[1], float(sys.argv[2]), sys.argv[3]
 
@@ -62,6 +62,10 @@ rms = [math.sqrt(max(q / nf - m * m, 0.0)) for q, m in zip(aq, mean)]
 mean_rows = rows_of(mean)
 h_mean = bs.bed_height_level(mean_rows, DY)
 bed = [k for k in range(nc) if (k // NX + 0.5) * DY < h_mean]
+# time-mean alpha_s per column over the bed rows (cell centre below h_mean), as ktgf's lateral_profile_bed
+bed_rows = max(sum(1 for j in range(NY) if (j + 0.5) * DY < h_mean), 1)
+lateral_bed = [{"x": (i + 0.5) * DX, "alpha_s_mean": sum(mean[i + NX * j] for j in range(bed_rows)) / bed_rows}
+               for i in range(NX)]
 profile = [{"y": (j + 0.5) * DY, "alpha_s_mean": mean_rows[j],
             "alpha_s_rms": sum(rms[j * NX:(j + 1) * NX]) / NX,
             "theta_mean": (sum(swt[j * NX:(j + 1) * NX]) / s) if (s := sum(sw[j * NX:(j + 1) * NX])) > 0 else 0.0}
@@ -124,6 +128,7 @@ summary = {
     "alpha_s_rms_in_bed": sum(rms[k] for k in bed) / max(len(bed), 1),
     "theta_mean_in_bed": sum(swt[k] for k in bed) / s if (s := sum(sw[k] for k in bed)) > 0 else 0.0,
     "profile_vs_height": profile,
+    "lateral_profile_bed": lateral_bed,
     "definitions": "ktgf's (harness/src/run/bubbling_common.cpp), via benchmarks/openfoam/bedstats.py; "
                    "dp between the inlet and outlet patches (ktgf: between the bottom and top cell rows)",
 }
