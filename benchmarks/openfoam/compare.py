@@ -83,6 +83,12 @@ def main():
             a_o = 0.5 * (ol[i]["alpha_s_mean"] + ol[n - 1 - i]["alpha_s_mean"])
             fields.append({"metric": f"bed alpha_s at x = {ol[i]['x']:.4f} m (mirrored)", "ktgf": a_k, "openfoam": a_o,
                            "relative_difference": (a_k - a_o) / a_o if a_o else None})
+        if all("v_s_solids_weighted" in p for p in kl + ol):
+            for i in range(0, (n + 1) // 2, 2):
+                v_k = 0.5 * (kl[i]["v_s_solids_weighted"] + kl[n - 1 - i]["v_s_solids_weighted"])
+                v_o = 0.5 * (ol[i]["v_s_solids_weighted"] + ol[n - 1 - i]["v_s_solids_weighted"])
+                fields.append({"metric": f"bed v_s [m/s] at x = {ol[i]['x']:.4f} m (mirrored)", "ktgf": v_k,
+                               "openfoam": v_o, "relative_difference": None})
     print(f"{'metric':36s} {'ktgf':>22s} {'OpenFOAM':>22s} {'diff':>8s}  within 2 scatters")
     for r in rows:
         print(f"{r['metric']:36s} {r['ktgf']:11.5g} ± {r['ktgf_scatter']:<8.2g} {r['openfoam']:11.5g} ± "

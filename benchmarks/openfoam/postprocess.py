@@ -40,14 +40,28 @@ def rows_of(alpha):
     return [sum(alpha[j * NX:(j + 1) * NX]) / NX for j in range(NY)]
 
 
+def read_internal_vy(path):
+    """The y components of a nonuniform List<vector> internal field (uniform: its y component)."""
+    txt = open(path).read()
+    m = re.search(r"internalField\s+nonuniform\s+List<vector>\s*(\d+)\s*\(", txt)
+    if not m:
+        m2 = re.search(r"internalField\s+uniform\s+\(([^)]*)\)", txt)
+        return [float(m2.group(1).split()[1])] * (NX * NY)
+    n = int(m.group(1))
+    vals = re.findall(r"\(([^()]*)\)", txt[m.end():].split("\n)", 1)[0])
+    assert len(vals) == n, (path, n, len(vals))
+    return [float(v.split()[1]) for v in vals]
+
+
 times = sorted((float(os.path.basename(d)), d) for d in glob.glob(os.path.join(case, "[0-9]*"))
                if re.fullmatch(r"[0-9.eE+-]+", os.path.basename(d)) and float(os.path.basename(d)) > 0)
-frames = [(t, read_internal(os.path.join(d, "alpha.particles")), read_internal(os.path.join(d, "Theta.particles")))
+frames = [(t, read_internal(os.path.join(d, "alpha.particles")), read_internal(os.path.join(d, "Theta.particles")),
+           read_internal_vy(os.path.join(d, "U.particles")))
           for t, d in times if t >= STARTUP - 1e-9]
 nc = NX * NY
-am, aq, swt, sw = [0.0] * nc, [0.0] * nc, [0.0] * nc, [0.0] * nc
+am, aq, swt, sw, swv = [0.0] * nc, [0.0] * nc, [0.0] * nc, [0.0] * nc, [0.0] * nc
 h_level, h_frac = [], []
-for _, a, th in frames:
+for _, a, th, vy in frames:
     r = rows_of(a)
     h_level.append(bs.bed_height_level(r, DY))
     h_frac.append(bs.bed_height_solids_fraction(r, DY))
@@ -56,6 +70,7 @@ for _, a, th in frames:
         aq[k] += a[k] * a[k]
         swt[k] += a[k] * th[k]
         sw[k] += a[k]
+        swv[k] += a[k] * vy[k]
 nf = max(len(frames), 1)
 mean = [x / nf for x in am]
 rms = [math.sqrt(max(q / nf - m * m, 0.0)) for q, m in zip(aq, mean)]
@@ -64,7 +79,10 @@ h_mean = bs.bed_height_level(mean_rows, DY)
 bed = [k for k in range(nc) if (k // NX + 0.5) * DY < h_mean]
 # time-mean alpha_s per column over the bed rows (cell centre below h_mean), as ktgf's lateral_profile_bed
 bed_rows = max(sum(1 for j in range(NY) if (j + 0.5) * DY < h_mean), 1)
-lateral_bed = [{"x": (i + 0.5) * DX, "alpha_s_mean": sum(mean[i + NX * j] for j in range(bed_rows)) / bed_rows}
+# and the solids-weighted vertical solids velocity sum(alpha v) / sum(alpha) (ktgf's v_s_solids_weighted)
+lateral_bed = [{"x": (i + 0.5) * DX, "alpha_s_mean": sum(mean[i + NX * j] for j in range(bed_rows)) / bed_rows,
+                "v_s_solids_weighted": (sum(swv[i + NX * j] for j in range(bed_rows)) / w)
+                if (w := sum(sw[i + NX * j] for j in range(bed_rows))) > 0 else 0.0}
                for i in range(NX)]
 profile = [{"y": (j + 0.5) * DY, "alpha_s_mean": mean_rows[j],
             "alpha_s_rms": sum(rms[j * NX:(j + 1) * NX]) / NX,

@@ -173,11 +173,18 @@ void BedStatistics::write(json& results, double sample_dt) const {
       rms_bed += rms[k], t_bed += swt_[k], s_bed += st[k] * sw_[k], w_bed += sw_[k];
       ++n_bed;
     }
+  // per column over the bed rows: time-mean alpha_s, and the solids-weighted mean vertical solids
+  // velocity sum(w v) / sum(w) (the column's solids circulation: > 0 rising, < 0 descending)
   json lat_bed = json::array();
   for (int i = 0; i < nx_; ++i) {
-    double m = 0;
-    for (int j = 0; j < std::max(j_top, 1); ++j) m += mean[std::size_t(i + nx_ * j)];
-    lat_bed.push_back({{"x", (i + 0.5) * dx_}, {"alpha_s_mean", m / std::max(j_top, 1)}});
+    double m = 0, wv = 0, w = 0;
+    for (int j = 0; j < std::max(j_top, 1); ++j) {
+      const auto k = std::size_t(i + nx_ * j);
+      m += mean[k], wv += swv_[k], w += sw_[k];
+    }
+    lat_bed.push_back({{"x", (i + 0.5) * dx_},
+                       {"alpha_s_mean", m / std::max(j_top, 1)},
+                       {"v_s_solids_weighted", w > 0 ? wv / w : 0.0}});
   }
   const SeriesStats sdp = dp_stats();
   results["sample_dt_s"] = sample_dt;
@@ -209,7 +216,9 @@ void BedStatistics::write(json& results, double sample_dt) const {
       {"theta_mean_in_bed", "within-cell granular temperature, solids-fraction weighted over the bed cells and the "
                             "samples (TFM: kinetic theta; CFD-DEM: particle-velocity variance about the cell mean / 3)"},
       {"theta_streaming_in_bed", "per cell the solids-weighted time variance of the cell-mean solids velocity, "
-                                 "(var u + var v) / 3, averaged over the bed with the cell's solids weight"}};
+                                 "(var u + var v) / 3, averaged over the bed with the cell's solids weight"},
+      {"lateral_profile_bed", "per column over the bed rows: the time-mean alpha_s, and v_s_solids_weighted = "
+                              "sum(w v_s) / sum(w) over rows and samples (w the solids weight; > 0 rising)"}};
 }
 
 }  // namespace ktgf::harness::run::bubbling

@@ -76,3 +76,28 @@ TEST(BubblingStats, ThetaIsSolidsWeighted) {
   EXPECT_LT(r["theta_mean_in_bed"].get<double>(), 1.1e-3);
   EXPECT_DOUBLE_EQ(r["theta_streaming_in_bed"].get<double>(), 0.0);
 }
+
+// lateral_profile_bed: per column over the bed rows, the time-mean alpha_s and the solids-weighted
+// vertical velocity sum(w v) / sum(w). Column 0 alternates between alpha 0.5 rising at +0.2 m/s and
+// alpha 0.1 falling at -0.2 m/s: (0.5 * 0.2 - 0.1 * 0.2) / (0.5 + 0.1) = +0.1333 m/s (the unweighted
+// mean would be 0), alpha_s mean 0.3; column 1 stays at alpha 0.5, descending at -0.05 m/s.
+TEST(BubblingStats, LateralProfileCarriesTheSolidsWeightedCirculation) {
+  bb::BedStatistics st(2, 2, 0.01, 0.01, 0.1, {});
+  for (int n = 0; n < 10; ++n) {
+    const bool up = n % 2 == 0;
+    const double a0 = up ? 0.5 : 0.1, v0 = up ? 0.2 : -0.2;
+    const std::vector<double> alpha{a0, 0.5, a0, 0.5}, v{v0, -0.05, v0, -0.05}, z(4, 0.0), th(4, 1e-3);
+    bb::BedSample s;
+    s.alpha = alpha, s.w = alpha, s.theta = th, s.u = z, s.v = v;
+    st.add(n, s);
+  }
+  ktgf::harness::json r;
+  st.write(r, 1.0);
+  const auto& lat = r["lateral_profile_bed"];
+  ASSERT_EQ(lat.size(), 2u);
+  EXPECT_NEAR(lat[0]["x"].get<double>(), 0.005, 1e-15);
+  EXPECT_NEAR(lat[0]["alpha_s_mean"].get<double>(), 0.3, 1e-15);
+  EXPECT_NEAR(lat[0]["v_s_solids_weighted"].get<double>(), (0.5 * 0.2 - 0.1 * 0.2) / 0.6, 1e-15);
+  EXPECT_NEAR(lat[1]["alpha_s_mean"].get<double>(), 0.5, 1e-15);
+  EXPECT_NEAR(lat[1]["v_s_solids_weighted"].get<double>(), -0.05, 1e-15);
+}
