@@ -385,6 +385,7 @@ void Grid2D::momentum_step(double dt) {
       double a_g = rg * ag * c0 + beta, a_s = rs * as * c0 + beta;
       double b_g = rg * ag * (told(vg_, vg_prev_, F) - s_.g);
       const double asc = top ? as : carried(mcy_, F, as);
+      // (asc == as, always without solids_carried_mass: the former expression, so bit-identical)
       double b_s = (asc != as ? rs * asc * told(vs_, vs_prev_, F) - rs * as * s_.g
                               : rs * as * (told(vs_, vs_prev_, F) - s_.g)) -
                    (top ? 0.0 : dps(cb, ct) / dy_);

@@ -8,6 +8,7 @@
 
 #include "ktgf/solver/tfm/column.hpp"
 #include "ktgf/solver/tfm/grid2d.hpp"
+#include "support/grid2d_box.hpp"
 
 using namespace ktgf;
 using namespace ktgf::solver::tfm;
@@ -85,9 +86,7 @@ TEST(TfmGrid2D, SolidsMassConservedToRoundOffInBubblingBox) {
   Grid2DSetup s = small_setup(10, 40, 0.05, 0.2);
   s.u_inlet = 0.3;
   Grid2D g(s);
-  std::vector<double> a(std::size_t(10 * 40), 0.0);
-  for (int j = 0; j < 20; ++j)
-    for (int i = 0; i < 10; ++i) a[g.cell(i, j)] = 0.55 - 0.01 * ((i * 7 + j * 3) % 5);  // seeded perturbation
+  const std::vector<double> a = test::bubbling_fill(g);
   g.initialise(a, 1e-4);
   const double m0 = g.diagnostics().solids_mass;
   double worst = 0, maxdiv = 0;

@@ -15,6 +15,7 @@
 #include <cmath>
 
 #include "ktgf/solver/tfm/grid2d.hpp"
+#include "support/grid2d_box.hpp"
 
 using namespace ktgf;
 using namespace ktgf::solver::tfm;
@@ -44,9 +45,7 @@ Window bubbling_box(bool flux, double t0, double t1, bool periodic = false, bool
   s.solids_carried_mass = carried_mass;
   if (bulk) s.closures.bulk_viscosity = bulk_viscosity::Lun{};
   Grid2D g(s);
-  std::vector<double> a(std::size_t(s.nx * s.ny), 0.0);
-  for (int j = 0; j < 20; ++j)
-    for (int i = 0; i < s.nx; ++i) a[g.cell(i, j)] = 0.55 - 0.01 * ((i * 7 + j * 3) % 5);
+  const std::vector<double> a = test::bubbling_fill(g);
   g.initialise(a, 1e-4);
   g.run_until(t0);
   const MomentumBudget2D b0 = g.momentum_budget_integral();

@@ -29,12 +29,7 @@ double g0_hand(double a, double amax) { return 1.0 / (1.0 - std::cbrt(a / amax))
 
 Grid2DSetup box(int nx, int ny, double w, double h) { return test::theta_box(nx, ny, w, h); }
 
-std::vector<double> bubbling_fill(const Grid2D& g) {
-  std::vector<double> a(std::size_t(g.nx() * g.ny()), 0.0);
-  for (int j = 0; j < g.ny() / 2; ++j)
-    for (int i = 0; i < g.nx(); ++i) a[g.cell(i, j)] = 0.55 - 0.01 * ((i * 7 + j * 3) % 5);
-  return a;
-}
+using test::bubbling_fill;
 
 // One backward-Euler step of homogeneous cooling at rest, alpha_s uniform: returns theta^{n+1} and dt.
 double cooling_step(double alpha, double limit, double* dt_out) {

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "ktgf/solver/tfm/grid2d.hpp"
+#include "support/grid2d_box.hpp"
 
 using namespace ktgf;
 using namespace ktgf::solver::tfm;
@@ -120,9 +121,7 @@ TEST(TfmGrid2DPacking, UntouchedWhereTheBoundIsNotActive) {
     Grid2DSetup t = s;
     t.packing_limiter = limit;
     Grid2D g(t);
-    std::vector<double> a(std::size_t(10 * 40), 0.0);
-    for (int j = 0; j < 20; ++j)
-      for (int i = 0; i < 10; ++i) a[g.cell(i, j)] = 0.55 - 0.01 * ((i * 7 + j * 3) % 5);
+    const std::vector<double> a = test::bubbling_fill(g);
     g.initialise(a, 1e-4);
     g.run_until(0.2);
     EXPECT_LT(g.diagnostics().max_alpha, s.alpha_max);

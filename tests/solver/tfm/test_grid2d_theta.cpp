@@ -184,9 +184,7 @@ void uniform_theta_stays_uniform(TimeScheme scheme) {
   s.closures.conductivity = None{};
   s.closures.exchange = None{};
   Grid2D g(s);
-  std::vector<double> a(400, 0.0);
-  for (int j = 0; j < 20; ++j)
-    for (int i = 0; i < 10; ++i) a[g.cell(i, j)] = 0.55 - 0.01 * ((i * 7 + j * 3) % 5);
+  const std::vector<double> a = test::bubbling_fill(g);
   g.initialise(a, 2e-3);
   g.run_until(0.2);
   double worst = 0;
@@ -207,9 +205,7 @@ TEST(TfmGrid2DTheta, BubblingBoxWithAllTermsKeepsThetaNonNegativeAndFinite) {
   Grid2DSetup s = box(10, 40, 0.05, 0.2);
   s.u_inlet = 0.3;
   Grid2D g(s);
-  std::vector<double> a(400, 0.0);
-  for (int j = 0; j < 20; ++j)
-    for (int i = 0; i < 10; ++i) a[g.cell(i, j)] = 0.55 - 0.01 * ((i * 7 + j * 3) % 5);
+  const std::vector<double> a = test::bubbling_fill(g);
   g.initialise(a, 1e-4);
   const double m0 = g.diagnostics().solids_mass;
   for (int k = 1; k <= 20; ++k) {
@@ -234,9 +230,7 @@ Grid2D jj_box(bool jj, double specularity, double e_wall, double t_end) {
   s.specularity = specularity;
   s.e_wall = e_wall;
   Grid2D g(s);
-  std::vector<double> a(400, 0.0);
-  for (int j = 0; j < 20; ++j)
-    for (int i = 0; i < 10; ++i) a[g.cell(i, j)] = 0.55 - 0.01 * ((i * 7 + j * 3) % 5);
+  const std::vector<double> a = test::bubbling_fill(g);
   g.initialise(a, 1e-4);
   g.run_until(t_end);
   return g;

@@ -166,9 +166,7 @@ Grid2D bubbling_box(Grid2DSetup s, double t_end, double refine = 1) {
   s.dt_max /= refine;
   s.cfl /= refine;
   Grid2D g(s);
-  std::vector<double> a(400, 0.0);
-  for (int j = 0; j < 20; ++j)
-    for (int i = 0; i < 10; ++i) a[g.cell(i, j)] = 0.55 - 0.01 * ((i * 7 + j * 3) % 5);
+  const std::vector<double> a = test::bubbling_fill(g);
   g.initialise(a, 1e-4);
   g.run_until(t_end);
   return g;
