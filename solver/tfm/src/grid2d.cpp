@@ -213,6 +213,10 @@ double Grid2D::step(double dt_limit) {
       ug_prev_ = ug_, us_prev_ = us_, vg_prev_ = vg_, vs_prev_ = vs_;
     }
   }
+  {  // the BDF2 history weight of the packing limit (grid2d_packing.cpp)
+    const Bdf b = bdf_coefficients(dt);
+    pk_hist_ = b.c2 != 0.0 ? b.c2 / b.c0 : 0.0;
+  }
   closures_step();
   momentum_step(dt);
   if (transport) theta_transport(dt);

@@ -114,12 +114,16 @@ TEST(TfmGrid2DPacking, PeriodicBoxStaysBelowAlphaMax) {
 }
 
 TEST(TfmGrid2DPacking, UntouchedWhereTheBoundIsNotActive) {
-  // a bubbling box that stays below alpha_max: limit on and off give bit-identical fields
+  // a bubbling box that stays below alpha_max: limit on and off give bit-identical fields, under
+  // backward Euler and BDF2 (whose limit keeps the step's transfers as the next step's history)
+  for (const TimeScheme sch : {TimeScheme::backward_euler, TimeScheme::bdf2}) {
   Grid2DSetup s;
   s.nx = 10, s.ny = 40, s.width = 0.05, s.height = 0.2, s.u_inlet = 0.3;
+  s.scheme = sch;
   auto run = [&](bool limit) {
     Grid2DSetup t = s;
     t.packing_limiter = limit;
+    t.positivity_limiter = false;  // this box goes below 0 by ~1e-9 (BubblingBoxStaysNonNegative)
     Grid2D g(t);
     const std::vector<double> a = test::bubbling_fill(g);
     g.initialise(a, 1e-4);
@@ -128,6 +132,128 @@ TEST(TfmGrid2DPacking, UntouchedWhereTheBoundIsNotActive) {
     std::vector<double> out = g.alpha_s();
     out.insert(out.end(), g.v_s().begin(), g.v_s().end());
     out.insert(out.end(), g.v_g().begin(), g.v_g().end());
+    return out;
+  };
+  const auto a = run(true), b = run(false);
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t k = 0; k < a.size(); ++k) ASSERT_EQ(a[k], b[k]) << k;
+  }
+}
+
+// ---- BDF2 and the lower bound --------------------------------------------------------------------
+// BDF2's step starts from the extrapolated level B = (c1 alpha^n - c2 alpha^{n-1}) / c0, which is not
+// bounded by alpha_max: with constant steps (w = 1: c0 = 3/(2 dt), c1 = 2/dt, c2 = 1/(2 dt)),
+// B = alpha^n + (alpha^n - alpha^{n-1}) / 3, so a cell packing up at 0.6195 from 0.6180 starts its step at
+// 0.6195 + 0.0015 / 3 = 0.6200 = alpha_max and exceeds it even with every inflow closed. The former
+// limit (inflows of this step only) let the settling box below end at alpha_max + 6.2e-5 and a 1 m/s
+// bubbling box at alpha_max + 1.8e-2 (measured, sampled per step). The limit now acts on the total face
+// transfers of the step, history included (grid2d_packing.cpp), from the bounded level alpha^n.
+
+namespace {
+
+struct StepRun {
+  double max_alpha = 0, min_alpha = 1, worst_drift = 0, max_speed = 0;
+  int limited_steps = 0;
+};
+
+// every step of [0, t_end] (not only samples): the bounds, the mass, the largest face speed
+StepRun per_step(const Grid2DSetup& s, const std::vector<double>& a0, double t_end) {
+  Grid2D g(s);
+  g.initialise(a0, 1e-4);
+  const double m0 = g.diagnostics().solids_mass;
+  StepRun r;
+  while (g.time() < t_end - 1e-12) {
+    g.step(t_end - g.time());
+    const auto d = g.diagnostics();
+    r.max_alpha = std::max(r.max_alpha, d.max_alpha);
+    r.min_alpha = std::min(r.min_alpha, d.min_alpha);
+    r.worst_drift = std::max(r.worst_drift, std::abs(d.solids_mass / m0 - 1));
+    r.max_speed = std::max(r.max_speed, d.max_speed);
+    r.limited_steps += d.packing_limited_faces > 0;
+  }
+  return r;
+}
+
+// the bubbling box of UntouchedWhereTheBoundIsNotActive at a given inlet velocity, with the capped
+// Johnson-Jackson friction of the settling box (finite slope at alpha_max: the violent case)
+Grid2DSetup bubbling_box(double u_inlet, TimeScheme sch) {
+  Grid2DSetup s;
+  s.nx = 10, s.ny = 40, s.width = 0.05, s.height = 0.2, s.u_inlet = u_inlet;
+  s.scheme = sch;
+  frictional::JohnsonJacksonPressure jj;
+  jj.alpha_delta_min = kDeltaMin;
+  s.closures.base.friction_pressure = jj;
+  return s;
+}
+
+}  // namespace
+
+TEST(TfmGrid2DPacking, Bdf2SettledBedStaysBelowAlphaMaxWithMassConserved) {
+  // the settling box of SettledBedStaysBelowAlphaMaxWithMassConserved under BDF2; former limit:
+  // max alpha_s = alpha_max + 6.2e-5 (fails here)
+  Grid2DSetup s = settling_box();
+  s.scheme = TimeScheme::bdf2;
+  Grid2D g0(s);
+  const StepRun r = per_step(s, settling_bed(g0), 1.0);
+  EXPECT_LE(r.max_alpha, s.alpha_max + 1e-12) << r.max_alpha - s.alpha_max;
+  EXPECT_GT(r.max_alpha, s.alpha_max - 1e-3);  // the bed did reach the packing limit
+  EXPECT_GE(r.min_alpha, 0.0);
+  EXPECT_LT(r.worst_drift, 1e-12);
+  EXPECT_GT(r.limited_steps, 0);
+}
+
+TEST(TfmGrid2DPacking, Bdf2ViolentBubblingBoxStaysBounded) {
+  // 1 m/s through a 0.1 m bed (about 10 U_mf): former limit max alpha_s = alpha_max + 1.8e-2, min
+  // -4.9e-12 (fails here); the same box under backward Euler (former: bounded above, min -3.2e-12)
+  for (const TimeScheme sch : {TimeScheme::bdf2, TimeScheme::backward_euler}) {
+    const Grid2DSetup s = bubbling_box(1.0, sch);
+    Grid2D g0(s);
+    const StepRun r = per_step(s, test::bubbling_fill(g0), 0.5);
+    EXPECT_LE(r.max_alpha, s.alpha_max + 1e-12) << r.max_alpha - s.alpha_max;
+    EXPECT_GE(r.min_alpha, -1e-13);  // to round-off: the limit leaves cells within 6e-14 below 0
+    EXPECT_LT(r.worst_drift, 1e-12);
+    EXPECT_GT(r.limited_steps, 0);
+    EXPECT_LT(r.max_speed, 20.0);  // the limit never raises a face speed (measured max 6-8 m/s)
+  }
+}
+
+TEST(TfmGrid2DPacking, BubblingBoxStaysNonNegative) {
+  // 0.3 m/s: below alpha_max throughout, but the step's outflows empty cells below 0 (measured
+  // without the lower bound: min alpha_s = -4.2e-9 BE, -7.0e-8 BDF2; the test has power)
+  for (const TimeScheme sch : {TimeScheme::backward_euler, TimeScheme::bdf2}) {
+    Grid2DSetup s = bubbling_box(0.3, sch);
+    Grid2D g0(s);
+    const auto a0 = test::bubbling_fill(g0);
+    const StepRun on = per_step(s, a0, 0.5);
+    EXPECT_GE(on.min_alpha, -1e-13);
+    EXPECT_LT(on.max_alpha, s.alpha_max);
+    EXPECT_LT(on.worst_drift, 1e-12);
+    EXPECT_GT(on.limited_steps, 0);
+    s.positivity_limiter = false;
+    const StepRun off = per_step(s, a0, 0.5);
+    EXPECT_LT(off.min_alpha, -1e-9);
+  }
+}
+
+TEST(TfmGrid2DPacking, Bdf2UntouchedBeforeTheBedPacks) {
+  // the BDF2 settling box up to 0.2 s (the first step that reaches alpha_max is at 0.224 s, and no
+  // cell goes below 0 before: measured): both bounds on and the limit off give bit-identical fields
+  auto run = [](bool limit) {
+    Grid2DSetup s = settling_box();
+    s.scheme = TimeScheme::bdf2;
+    s.packing_limiter = limit;
+    Grid2D g(s);
+    g.initialise(settling_bed(g), 1e-4);
+    int limited = 0;
+    while (g.time() < 0.2 - 1e-12) {
+      g.step(0.2 - g.time());
+      limited += g.diagnostics().packing_limited_faces;
+    }
+    EXPECT_EQ(limited, 0);
+    EXPECT_GT(g.diagnostics().max_alpha, 0.6);  // the bed is packing up (BDF2's history is active)
+    std::vector<double> out = g.alpha_s();
+    for (const auto* v : {&g.u_s(), &g.v_s(), &g.u_g(), &g.v_g(), &g.theta(), &g.pressure()})
+      out.insert(out.end(), v->begin(), v->end());
     return out;
   };
   const auto a = run(true), b = run(false);

@@ -29,7 +29,8 @@
 //      (I + G^1/2 L G^1/2) z = G^1/2 r, dalpha = r - L G^1/2 z, by the same PCG.
 //   5. packing limit (packing_limiter, grid2d_packing.cpp): where a cell would end above alpha_max,
 //      its inflowing solids face fluxes are scaled down to fill it to alpha_max (the donors keep the
-//      rest, the gas takes the difference at fixed mixture flux); no cell above it: untouched.
+//      rest, the gas takes the difference at fixed mixture flux); no cell above it: untouched. The
+//      mirror image bounds alpha_s >= 0 (positivity_limiter); BDF2 limits its total transfers, history incl.
 //   6. alpha_s += dalpha (conservative: the face fluxes alpha_s' u_s telescope); theta from the
 //      local balance of production and dissipation ("algebraic"), or from its transport equation
 //      ("transport", theta_transport() below).
@@ -227,6 +228,11 @@ struct Grid2DSetup {
   /// former continuity; alpha_s may exceed alpha_max where the solids-pressure slope is finite there,
   /// e.g. Johnson-Jackson with alpha_delta_min > 0).
   bool packing_limiter = true;
+  /// With packing_limiter, also the lower bound alpha_s >= 0 (issue 5): where a cell would end below 0,
+  /// its outflowing solids transfers are scaled down (the same MULES sweeps; grid2d_packing.cpp). Under
+  /// BDF2 both bounds act on the step's total face transfers, history included (see there). false:
+  /// only alpha_s <= alpha_max (a step's cells may end slightly below 0, e.g. -4e-9 measured).
+  bool positivity_limiter = true;
   double pressure_tol = 1e-10;      ///< PCG: relative residual of the pressure equation [1]
   PressureSolver pressure_solver = PressureSolver::multigrid;  ///< pressure + correction: MG-PCG or MIC(0)-PCG
   ThetaMode theta_mode = ThetaMode::algebraic;  ///< granular temperature: algebraic or transport
@@ -443,6 +449,12 @@ class Grid2D {
   int last_v_iter_ = 0;  // PCG iterations of the last step's face solves (x + y)
   int last_pk_faces_ = 0;  // faces the packing limit scaled in the last step
   std::vector<double> pkfx_, pkfy_, pklx_, pkly_, pkan_, pkdd_;  // packing-limit scratch (grid2d_packing.cpp)
+  // BDF2 under the packing limit (grid2d_packing.cpp): the history weight c2/c0 of the step (set in
+  // step(); 0: BE or first step), the last step's total solids face transfers (cell fractions) and
+  // the step count they belong to
+  double pk_hist_ = 0;
+  std::vector<double> pkhx_, pkhy_;
+  std::size_t pkh_step_ = 0;
 };
 
 }  // namespace ktgf::solver::tfm
