@@ -10,6 +10,7 @@
 #include <cmath>
 #include <vector>
 
+#include "ktgf/harness/run.hpp"
 #include "ktgf/solver/tfm/grid2d.hpp"
 #include "support/grid2d_box.hpp"
 
@@ -259,4 +260,36 @@ TEST(TfmGrid2DPacking, Bdf2UntouchedBeforeTheBedPacks) {
   const auto a = run(true), b = run(false);
   ASSERT_EQ(a.size(), b.size());
   for (std::size_t k = 0; k < a.size(); ++k) ASSERT_EQ(a[k], b[k]) << k;
+}
+
+TEST(TfmGrid2DPacking, Bdf2PeriodicBoxStaysBelowAlphaMax) {
+  // the periodic settling box under BDF2 (the history transfers wrap across the periodic face too);
+  // former limit: alpha_max + 6.5e-5 (measured)
+  Grid2DSetup s = settling_box();
+  s.periodic_x = true;
+  s.scheme = TimeScheme::bdf2;
+  Grid2D g0(s);
+  const StepRun r = per_step(s, settling_bed(g0), 0.6);
+  EXPECT_LE(r.max_alpha, s.alpha_max + 1e-12) << r.max_alpha - s.alpha_max;
+  EXPECT_GE(r.min_alpha, -1e-13);
+  EXPECT_LT(r.worst_drift, 1e-12);
+  EXPECT_GT(r.limited_steps, 0);
+}
+
+TEST(TfmGrid2DPacking, Bdf2HundredMetresPerSecondInletStaysBelowAlphaMax_Scene) {
+  // the 100 m/s box of TfmBubblingBed.NonFiniteRunStopsAndKeepsItsStatistics (tfm_bubbling_bed, 4 x 12)
+  // with the packing limit, under BDF2: the former limit let it reach alpha_max + 5.9e-4 by 0.1 s
+  // (measured; backward Euler: bounded, alpha_max - 6e-14)
+  namespace harness = ktgf::harness;
+  const harness::RunOutput out = harness::run_scene(harness::resolve_scene(
+      {{"scene", "tfm_bubbling_bed"}, {"width", 0.0375}, {"height", 0.25}, {"bed_height", 0.125}, {"nx", 4},
+       {"ny", 12}, {"t_end", 0.1}, {"t_start_stats", 0.01}, {"probe_heights", {0.05}}, {"u_inlet", 100.0},
+       {"scheme", "bdf2"}}));
+  ASSERT_TRUE(out.summary["complete"].get<bool>());
+  const auto& r = out.summary["results"];
+  const double amax = 0.62;  // alpha_max of harness/scenes/tfm_bubbling_bed.json
+  EXPECT_LE(r["max_alpha_s"].get<double>(), amax + 1e-12) << r["max_alpha_s"].get<double>() - amax;
+  EXPECT_GT(r["max_alpha_s"].get<double>(), amax - 1e-3);  // the limit is active
+  EXPECT_GE(r["min_alpha_s"].get<double>(), -1e-13);
+  EXPECT_LT(r["solids_mass_drift_max"].get<double>(), 1e-12);
 }
