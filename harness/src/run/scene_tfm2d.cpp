@@ -152,6 +152,8 @@ bool run_tfm_bubbling_bed(Context& ctx, json& results, json& checks) {
                             "face grid, incremental projection), lagged (neighbours explicit)", sv));
   // packing limit of the continuity (Grid2DSetup::packing_limiter): false reproduces the unbounded form
   s.packing_limiter = cfg.at("packing_limiter").get<bool>();
+  // with it, alpha_s >= 0 (Grid2DSetup::positivity_limiter): false reproduces runs from before the lower bound
+  s.positivity_limiter = cfg.at("positivity_limiter").get<bool>();
   if (s.alpha_min_friction >= s.alpha_max) throw Error("alpha_min_friction: must be < alpha_max");
   if (!(s.rho_s > s.rho_g)) throw Error("rho_s: must exceed rho_g");
   s.closures = closures_2d(cfg.at("closures"), cfg);
@@ -439,6 +441,8 @@ SceneKind tfm_bubbling_bed_scene() {
   d["solids_viscous"] = "lagged";
   // true: the continuity's solids fluxes are limited at alpha_max (grid2d_packing.cpp); false: unbounded
   d["packing_limiter"] = true;
+  // true (with packing_limiter): outflows of a cell that would end below 0 are limited too
+  d["positivity_limiter"] = true;
   d["solids_carried_mass"] = false;
   // "difference" (conservative, telescopes); "slope": OpenFOAM's non-conservative p_s' grad alpha_s
   d["solids_pressure_form"] = "difference";
