@@ -53,6 +53,7 @@
 #include "ktgf/solver/tfm/grid2d.hpp"
 #include "bubbling_common.hpp"
 #include "scene.hpp"
+#include "scene_tfm_common.hpp"
 
 namespace ktgf::harness::run {
 
@@ -145,6 +146,7 @@ bool run_tfm_bubbling_bed(Context& ctx, json& results, json& checks) {
   else if (pf != "difference")
     throw Error(fmt::format("solids_pressure_form: '{}' is not one of difference (-(p_s,N - p_s,P)/h, conservative), "
                             "slope (-p_s'_f (alpha_N - alpha_P)/h, OpenFOAM's pPrimef snGrad(alpha))", pf));
+  s.solids_full_stress = tfm_common::solids_full_stress_from(cfg);
   if (const auto sv = cfg.at("solids_viscous").get<std::string>(); sv == "implicit")
     s.solids_viscous_implicit = true;
   else if (sv != "lagged")
@@ -446,6 +448,8 @@ SceneKind tfm_bubbling_bed_scene() {
   d["solids_carried_mass"] = false;
   // "difference" (conservative, telescopes); "slope": OpenFOAM's non-conservative p_s' grad alpha_s
   d["solids_pressure_form"] = "difference";
+  // "full": div(mu_s (grad u + grad u^T - 2/3 div u I)) (OpenFOAM's form); "laplacian": div(mu_s grad u)
+  d["solids_stress"] = "full";
   d["t_end"] = 6.0;
   d["t_start_stats"] = 1.5;
   d["sample_dt"] = 1e-3;

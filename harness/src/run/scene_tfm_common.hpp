@@ -119,6 +119,16 @@ inline bool solids_viscous_implicit_from(const json& cfg) {
   return false;
 }
 
+/// The 2D scenes' key solids_stress: full (true: Grid2DSetup::solids_full_stress) or laplacian.
+inline bool solids_full_stress_from(const json& cfg) {
+  const auto v = cfg.at("solids_stress").get<std::string>();
+  if (v == "full") return true;
+  if (v != "laplacian")
+    throw Error(fmt::format("solids_stress: '{}' is not one of laplacian (div(mu_s grad u_s)), "
+                            "full (div(mu_s (grad u_s + grad u_s^T - 2/3 div u_s I)), OpenFOAM's form)", v));
+  return false;
+}
+
 inline double now_s() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }

@@ -33,7 +33,8 @@
 //   rho_s a (d_t u_s + u_s . grad u_s) + a grad p + grad P + a rho_s g e_y
 //        - div(mu_s grad u_s) - beta (u_g - u_s)                                    = S_s
 //        - d/dx_k (lambda_s div u_s)   (closures.bulk_viscosity; absent with none)
-//        (conservative Laplacian form, no transpose: the solver's shear stress; the bulk stress
+//        - d/dx_m (mu_s du_m/dx_k) + 2/3 d/dx_k (mu_s div u_s)   (solids_stress = full; absent with laplacian)
+//        (conservative Laplacian form, no transpose, by default; solids_stress = full adds the rest; the bulk stress
 //         lambda_s tr(D) I whole)
 //   (3/2) rho_s [d_t(a theta) + div(a u_s theta)] - mu_s Sigma - lambda_s (div u_s)^2 + p_kin div u_s
 //        - div(kappa grad theta) + gamma_s - phi_gs                                 = S_theta
@@ -337,7 +338,16 @@ class Sources {
       auto bulk = [&](double X, double Y) {
         return c_.lambda(state(D{X}, D{Y}, D{t})).v * (der(us, 0, X, Y, t) + der(vs, 1, X, Y, t));
       };
-      const double div_tau = fd4(sx, 0, x, y, h()) + fd4(sy, 1, x, y, h()) + (has_bulk_ ? fd4(bulk, k, x, y, h()) : 0.0);
+      double div_tau = fd4(sx, 0, x, y, h()) + fd4(sy, 1, x, y, h()) + (has_bulk_ ? fd4(bulk, k, x, y, h()) : 0.0);
+      if (s_.solids_full_stress) {
+        // the full stress's rest: d/dx_m (mu_s du_m/dx_k) - 2/3 d/dx_k (mu_s div u_s), outer derivatives by fd4
+        auto tx = [&](double X, double Y) { return c_.mu(state(D{X}, D{Y}, D{t})).v * der(us, k, X, Y, t); };
+        auto ty = [&](double X, double Y) { return c_.mu(state(D{X}, D{Y}, D{t})).v * der(vs, k, X, Y, t); };
+        auto dv = [&](double X, double Y) {
+          return c_.mu(state(D{X}, D{Y}, D{t})).v * (der(us, 0, X, Y, t) + der(vs, 1, X, Y, t));
+        };
+        div_tau += fd4(tx, 0, x, y, h()) + fd4(ty, 1, x, y, h()) - 2.0 / 3.0 * fd4(dv, k, x, y, h());
+      }
       const double slip = std::hypot(Ug - Us, Vg - Vs), beta = c_.beta(a, slip);
       const double grad_p = der(pp, k, x, y, t), grad_P = der(P, k, x, y, t);
       const double grav = k == 1 ? s_.g : 0.0;
@@ -401,6 +411,7 @@ tfm::Grid2DSetup setup_full(const json& cfg) {
                             "solids fluxes, explicit conservative), flux_implicit (the same, implicit in the face's "
                             "own velocity)", sc));
   s.solids_viscous_implicit = solids_viscous_implicit_from(cfg);
+  s.solids_full_stress = solids_full_stress_from(cfg);
   s.viscous = cfg.at("viscous").get<bool>();
   s.drag = cfg.at("drag").get<bool>();
   s.theta_mode = tfm::ThetaMode::transport;
@@ -655,6 +666,7 @@ SceneKind tfm_mms_2d_full_scene() {
   d["steady"] = true;
   d["solids_convection"] = "flux";
   d["solids_viscous"] = "lagged";
+  d["solids_stress"] = "laplacian";  // full: div(mu_s (grad u + grad u^T - 2/3 div u I)), its source below
   d["convection"] = true;
   d["viscous"] = true;
   d["drag"] = true;

@@ -115,6 +115,22 @@ void Grid2D::momentum_step(double dt) {
   // telescopes exactly. The Laplacian form of the shear stress (no transpose, no -2/3 mu div u: the
   // stress as it was) is unchanged; the bulk term is the whole lambda_s tr(D) I of the Lun stress.
   const bool bulk = visc && !lam_.empty();
+  // Full solids stress (solids_full_stress): div(mu (grad u + grad u^T - 2/3 div u I)) where the
+  // Laplacian form has div(mu grad u). At an x-face the difference is d/dx(mu/3 du/dx) (normal part:
+  // mu_s/3 joins the viscous Laplacian's normal coefficients, as lambda_s does, so its stiff part is
+  // treated like the Laplacian's) plus the cross parts -2/3 d/dx(mu dv/dy) + d/dy(mu dv/dx), explicit
+  // at the old level: cell and corner stresses differenced across the face, so their domain sum
+  // telescopes to the bottom / top rows (u_s = 0 along a side wall: nothing at the walls). At a y-face
+  // likewise with x and y swapped; with lagged neighbours the cross parts get a stabilising
+  // pseudo-mass S (the x-face code; why: the note on Grid2DSetup::solids_full_stress). (All explicit,
+  // the normal part made the small bubbling box grow x1.75 per step.) third = 0 when off: bit-identical.
+  const bool full_stress = visc && s_.solids_full_stress;
+  const double third = full_stress ? 1.0 / 3.0 : 0.0;
+  if (full_stress) {
+    fs_bottom_.assign(NX, 0.0);
+    fs_top_.assign(NX, 0.0);
+    fs_face_.assign(nyf, 0.0);
+  }
   auto &rag_x = buf(nxf), &ras_x = buf(nxf), &rbg_x = buf(nxf), &rbs_x = buf(nxf), &rbe_x = buf(nxf),
        &rfr_x = buf(nxf);
   auto &rag_y = buf(nyf), &ras_y = buf(nyf), &rbg_y = buf(nyf), &rbs_y = buf(nyf), &rbe_y = buf(nyf),
@@ -329,8 +345,22 @@ void Grid2D::momentum_step(double dt) {
                          mus_[cell(wc(i - 1), std::clamp(jj + 1, 0, ny - 1))] + mus_[cell(i, std::clamp(jj + 1, 0, ny - 1))]);
         };
         // normal-direction coefficients: mu_s, plus lambda_s with the bulk viscosity
-        const double mxl = bulk ? mus_[cl] + lam_[cl] : mus_[cl], mxr = bulk ? mus_[cr] + lam_[cr] : mus_[cr];
+        const double mxl = (bulk ? mus_[cl] + lam_[cl] : mus_[cl]) + third * mus_[cl],
+                     mxr = (bulk ? mus_[cr] + lam_[cr] : mus_[cr]) + third * mus_[cr];
         const double nb_s = lap(us_, mxl, mxr, corner(j - 1), corner(j), ds);
+        // full stress, lagged neighbours: the explicit cross coupling to v_s (below) gets the pseudo-mass
+        // S (u^n - u^{n+1}) with S half its row sum of |coefficients| (per unknown v_s: bulk and -2/3 mu
+        // normal parts with the corner shear), so that the split stays stable for any dt (the note on
+        // Grid2DSetup::solids_full_stress); the lag correction takes it with the neighbours' sum
+        double S = 0;
+        if (full_stress && !vimp) {
+          const double kr = (bulk ? lam_[cr] : 0.0) - 2.0 / 3.0 * mus_[cr], kl = (bulk ? lam_[cl] : 0.0) - 2.0 / 3.0 * mus_[cl];
+          const double cn = corner(j), cs = corner(j - 1);
+          S = 0.5 * ((j + 1 < ny ? std::abs(kr + cn) + std::abs(kl + cn) : 0.0) + (j > 0 ? std::abs(kr + cs) + std::abs(kl + cs) : 0.0)) /
+              (dx_ * dy_);
+          ds += S;
+          b_s += S * us_[F];
+        }
         if (vimp) {  // the neighbours go to the face solve
           const std::size_t k = kx(i, j);
           vfx_[k] = F;
@@ -339,12 +369,19 @@ void Grid2D::momentum_step(double dt) {
         } else {
           b_s += nb_s;
           double dummy = 0;
-          b_s += lagc(lap(ones_x, mxl, mxr, corner(j - 1), corner(j), dummy), us_, us_m1_, F, rs * as * c0, as);
+          b_s += lagc(lap(ones_x, mxl, mxr, corner(j - 1), corner(j), dummy) + S, us_, us_m1_, F, rs * as * c0, as);
         }
         if (bulk)  // the cross part d/dx (lambda_s dv_s/dy), explicit (v_s = 0 on the bottom and top faces)
           b_s += (lam_[cr] * (vs_[yf(i, j + 1)] - vs_[yf(i, j)]) -
                   lam_[cl] * (vs_[yf(wc(i - 1), j + 1)] - vs_[yf(wc(i - 1), j)])) /
                  (dx_ * dy_);
+        if (full_stress) {  // the cross parts -2/3 d/dx(mu dv/dy) + d/dy(mu dv/dx), explicit
+          const int il = wc(i - 1);
+          auto dvdy = [&](int ii) { return (vs_[yf(ii, j + 1)] - vs_[yf(ii, j)]) / dy_; };
+          b_s += -2.0 / 3.0 * (mus_[cr] * dvdy(i) - mus_[cl] * dvdy(il)) / dx_ +
+                 (corner(j) * (vs_[yf(i, j + 1)] - vs_[yf(il, j + 1)]) - corner(j - 1) * (vs_[yf(i, j)] - vs_[yf(il, j)])) /
+                     (dx_ * dy_);
+        }
         if (mwalls && (j == 0 || j + 1 == ny)) {
           // the moving wall half a cell away: flux f mu (U_w - u) / dy, f = 2 no-slip, 0 free slip
           const double uw = j == 0 ? s_.u_wall_bottom : s_.u_wall_top;
@@ -479,9 +516,18 @@ void Grid2D::momentum_step(double dt) {
           {
             const double mw = i > 0 || per ? corner(i - 1) : mus_[cb], me = i + 1 < nx || per ? corner(i) : mus_[cb];
             // normal-direction coefficients: mu_s, plus lambda_s with the bulk viscosity
-            const double myb = bulk ? mus_[cb] + lam_[cb] : mus_[cb], myt = bulk ? mus_[ct] + lam_[ct] : mus_[ct];
+            const double myb = (bulk ? mus_[cb] + lam_[cb] : mus_[cb]) + third * mus_[cb],
+                         myt = (bulk ? mus_[ct] + lam_[ct] : mus_[ct]) + third * mus_[ct];
             double dummy = 0;
             const double nb_s = lap(vs_, myb, myt, mw, me, sol_wall, ds);
+            double S = 0;  // full stress, lagged neighbours: the pseudo-mass of the cross coupling (x-faces)
+            if (full_stress && !vimp) {
+              const double kt = (bulk ? lam_[ct] : 0.0) - 2.0 / 3.0 * mus_[ct], kb = (bulk ? lam_[cb] : 0.0) - 2.0 / 3.0 * mus_[cb];
+              S = 0.5 * ((i + 1 < nx || per ? std::abs(kt + me) + std::abs(kb + me) : 0.0) +
+                         (i > 0 || per ? std::abs(kt + mw) + std::abs(kb + mw) : 0.0)) /
+                  (dx_ * dy_);
+              ds += S;
+            }
             if (vimp) {  // the neighbours go to the face solve (bv_sb: their sum, added after it)
               const std::size_t k = ky(i, j);
               vfy_[k] = F;
@@ -489,11 +535,21 @@ void Grid2D::momentum_step(double dt) {
               vy_.east[k] = i + 1 < nx || per ? me / (dx_ * dx_) : 0.0;
               bv_sb[F] = 0.0;
             } else
-              bv_sb[F] = nb_s + lagc(lap(ones_y, myb, myt, mw, me, sol_wall, dummy), vs_, vs_m1_, F, rs * as * c0, as);
+              bv_sb[F] = nb_s + S * vs_[F] + lagc(lap(ones_y, myb, myt, mw, me, sol_wall, dummy) + S, vs_, vs_m1_, F, rs * as * c0, as);
             if (bulk)  // the cross part d/dy (lambda_s du_s/dx), explicit (periodic: the east copy of face 0)
               bv_sb[F] += (lam_[ct] * (us_[xf(i + 1, j)] - us_[xf(i, j)]) -
                            lam_[cb] * (us_[xf(i + 1, j - 1)] - us_[xf(i, j - 1)])) /
                           (dx_ * dy_);
+          }
+          if (full_stress) {  // the cross parts -2/3 d/dy(mu du/dx) + d/dx(mu du/dy), explicit
+            auto dudx = [&](int jj) { return (us_[xf(i + 1, jj)] - us_[xf(i, jj)]) / dx_; };
+            const double tb = -2.0 / 3.0 * mus_[cb] * dudx(j - 1), tt = -2.0 / 3.0 * mus_[ct] * dudx(j);
+            const double mw = i > 0 || per ? corner(i - 1) : mus_[cb], me = i + 1 < nx || per ? corner(i) : mus_[cb];
+            fs_face_[F] = (tt - tb) / dy_ + (me * (us_[xf(i + 1, j)] - us_[xf(i + 1, j - 1)]) -
+                                             mw * (us_[xf(i, j)] - us_[xf(i, j - 1)])) / (dx_ * dy_);
+            bv_sb[F] += fs_face_[F];
+            if (j == 1) fs_bottom_[std::size_t(i)] = -tb * dx_;   // through the bottom row's centre
+            if (j + 1 == ny) fs_top_[std::size_t(i)] = tt * dx_;  // through the top row's centre
           }
           b_s += bv_sb[F];
           a_s += ds;
@@ -729,8 +785,14 @@ void Grid2D::momentum_step(double dt) {
         b.convection_solids_top += (bc_eti[F] - bc_eto[F] * vo_s) * V;
         b.viscous_gas += (bv_gb[F] - bv_gd[F] * ve_g) * V;
         b.viscous_solids += (bv_sb[F] - bv_sd[F] * ve_s) * V;
-        if (s_.viscous && j == 1) b.viscous_solids_bottom += mus_[cb] * (vs_[yf(i, 0)] - ve_s) * dx_ / dy_;
-        if (s_.viscous && j + 1 == ny) b.viscous_solids_top += mus_[ct] * (vs_[yf(i, ny)] - ve_s) * dx_ / dy_;
+        // (the full stress's mu_s/3 of the normal coefficient: third = 0 when off, bit-identical)
+        if (s_.viscous && j == 1) b.viscous_solids_bottom += (1.0 + third) * mus_[cb] * (vs_[yf(i, 0)] - ve_s) * dx_ / dy_;
+        if (s_.viscous && j + 1 == ny) b.viscous_solids_top += (1.0 + third) * mus_[ct] * (vs_[yf(i, ny)] - ve_s) * dx_ / dy_;
+        if (full_stress) {  // the explicit cross parts: their domain sum and their flux through the end rows
+          b.full_stress_solids += fs_face_[F] * V;
+          if (j == 1) b.viscous_solids_bottom += fs_bottom_[std::size_t(i)], b.full_stress_solids_ends += fs_bottom_[std::size_t(i)];
+          if (j + 1 == ny) b.viscous_solids_top += fs_top_[std::size_t(i)], b.full_stress_solids_ends += fs_top_[std::size_t(i)];
+        }
         if (bulk && j == 1)  // the bulk normal stress -lambda_s div u_s of the bottom row (as face j = 1 sees it)
           b.viscous_solids_bottom -=
               lam_[cb] * ((ve_s - vs_[yf(i, 0)]) / dy_ + (us_n[xf(i + 1, 0)] - us_n[xf(i, 0)]) / dx_) * dx_;
@@ -758,6 +820,7 @@ void Grid2D::momentum_step(double dt) {
     I.inertia += dt * b.inertia, I.correction += dt * b.correction;
     I.viscous_solids_bottom += dt * b.viscous_solids_bottom, I.viscous_solids_top += dt * b.viscous_solids_top;
     I.convection_solids_bottom += dt * b.convection_solids_bottom, I.convection_solids_top += dt * b.convection_solids_top;
+    I.full_stress_solids += dt * b.full_stress_solids, I.full_stress_solids_ends += dt * b.full_stress_solids_ends;
     I.momentum = b.momentum;
     // the horizontal solids convection over the internal x-faces (SolidsConvectionX2D)
     SolidsConvectionX2D cx;

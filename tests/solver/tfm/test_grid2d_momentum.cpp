@@ -98,9 +98,10 @@ TEST(TfmGrid2DMomentum, BudgetClosesAndTheFluxFormConservesMixtureMomentum) {
   const double viscous = (b.viscous_solids + b.viscous_gas) / W;
   EXPECT_LT(std::abs(nonconservation), 5e-3) << nonconservation;
   EXPECT_LT(std::abs(viscous), 5e-3) << viscous;
-  // no solids stress at the taps (the bottom row is not frictional here): dp = weight +
-  // the budget's residuals + the time-mean acceleration
-  EXPECT_LT(std::abs(b.solids_pressure / W), 1e-3);
+  // little solids stress at the taps (the bottom row is not frictional here; measured 1.4e-3 of the
+  // weight with the full solids stress, 4.6e-4 with the Laplacian form): dp = weight + the budget's
+  // residuals + the time-mean acceleration
+  EXPECT_LT(std::abs(b.solids_pressure / W), 3e-3);
   // so the time-mean dp is the weight per area (width 0.05 m) within the error of a 1.2 s mean
   // (a chaotic bubbling run: the mean moves with round-off between builds within its ~1 % error)
   EXPECT_NEAR(w.dp_mean / (w.weight / 0.05), 1.0, 0.02);
@@ -113,7 +114,10 @@ TEST(TfmGrid2DMomentum, FluxFormRunsXPeriodicAndConserves) {
   const MomentumBudget2D& b = w.b;
   const double nonconservation = (b.inertia - b.convection_gas - b.convection_solids - b.momentum) / W;
   EXPECT_LT(std::abs(nonconservation), 5e-3) << nonconservation;
-  EXPECT_LT(std::abs((b.viscous_solids + b.viscous_gas) / W), 5e-3);
+  // the lag correction's bounded pseudo-momentum: measured 7.5e-3 of the weight with the full solids
+  // stress (its mu_s/3 normal part and the cross parts' pseudo-mass S enlarge the lagged diagonal),
+  // 2.4e-3 with the Laplacian form; the walled box above 1.7e-3 / 4.3e-4
+  EXPECT_LT(std::abs((b.viscous_solids + b.viscous_gas) / W), 1.2e-2);
   EXPECT_NEAR(w.dp_mean / (w.weight / 0.05), 1.0, 0.02);
 }
 

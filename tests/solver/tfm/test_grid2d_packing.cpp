@@ -198,7 +198,7 @@ TEST(TfmGrid2DPacking, Bdf2SettledBedStaysBelowAlphaMaxWithMassConserved) {
   const StepRun r = per_step(s, settling_bed(g0), 1.0);
   EXPECT_LE(r.max_alpha, s.alpha_max + 1e-12) << r.max_alpha - s.alpha_max;
   EXPECT_GT(r.max_alpha, s.alpha_max - 1e-3);  // the bed did reach the packing limit
-  EXPECT_GE(r.min_alpha, 0.0);
+  EXPECT_GE(r.min_alpha, -1e-13 * s.alpha_max);  // the lower bound acts below -1e-13 alpha_max
   EXPECT_LT(r.worst_drift, 1e-12);
   EXPECT_GT(r.limited_steps, 0);
 }

@@ -187,10 +187,19 @@ void uniform_theta_stays_uniform(TimeScheme scheme) {
   const std::vector<double> a = test::bubbling_fill(g);
   g.initialise(a, 2e-3);
   g.run_until(0.2);
-  double worst = 0;
-  for (std::size_t c = 0; c < a.size(); ++c)
-    if (g.alpha_s()[c] > 1e-3) worst = std::max(worst, std::abs(g.theta()[c] / 2e-3 - 1));
-  EXPECT_LT(worst, 1e-9);  // the projection/correction tolerances, not the advection, set the level
+  // cells of the initial bed: the projection/correction tolerances, not the advection, set the level.
+  // Cells of the initially empty freeboard that solids have since reached (alpha_s > 1e-3; with the
+  // full solids stress the splash reaches rows 23-24 by t = 0.2 s) went through the empty state, where
+  // the accumulation takes max(alpha_s, alpha_floor) (grid2d_theta.cpp): measured 1.7e-9 to 4.5e-8.
+  double worst = 0, worst_filled = 0;
+  for (std::size_t c = 0; c < a.size(); ++c) {
+    if (g.alpha_s()[c] <= 1e-3) continue;
+    const double dev = std::abs(g.theta()[c] / 2e-3 - 1);
+    double& w = a[c] > 0 ? worst : worst_filled;
+    w = std::max(w, dev);
+  }
+  EXPECT_LT(worst, 1e-9);
+  EXPECT_LT(worst_filled, 1e-6);
   EXPECT_GT(g.diagnostics().max_speed, 0.05);
 }
 

@@ -16,11 +16,12 @@ using harness::json;
 namespace {
 
 void expect_first_order(const std::string& solids_convection, const std::string& bulk = "none",
-                        const std::string& solids_viscous = "lagged") {
+                        const std::string& solids_viscous = "lagged", const std::string& solids_stress = "laplacian") {
   const auto out = harness::run_scene(harness::resolve_scene({{"scene", "tfm_mms_2d_full"},
                                                               {"grid_ladder", {8, 16, 32}},
                                                               {"solids_convection", solids_convection},
                                                               {"solids_viscous", solids_viscous},
+                                                              {"solids_stress", solids_stress},
                                                               {"closures", {{"bulk_viscosity", bulk}}}}));
   const json& s = out.summary;
   ASSERT_TRUE(s["complete"].get<bool>());
@@ -58,6 +59,23 @@ TEST(TfmMms2dFull, EveryFieldConvergesAtFirstOrderWithBulkViscosity) {
 
 TEST(TfmMms2dFull, EveryFieldConvergesAtFirstOrderWithBulkViscosityImplicitViscous) {
   expect_first_order("flux", "bulk_viscosity/lun", "implicit");
+}
+
+// solids_stress = full: the sources carry the rest of the Newtonian stress, d/dx_m (mu_s du_m/dx_k)
+// - 2/3 d/dx_k (mu_s div u_s); the solver's explicit cross parts and mu_s/3 normal part must match it.
+// Measured with the solver's full stress but the Laplacian-form sources: the orders fall to
+// 0.41-0.55 at 16 -> 32 on this ladder (8 / 16 / 32; ratio < 1.47, the test asks > 1.74) and to
+// 0.26-0.36 at 32 -> 64, so the ladder sees the form.
+TEST(TfmMms2dFull, EveryFieldConvergesAtFirstOrderWithTheFullSolidsStress) {
+  expect_first_order("flux", "none", "lagged", "full");
+}
+
+TEST(TfmMms2dFull, EveryFieldConvergesAtFirstOrderWithTheFullSolidsStressAndBulkViscosity) {
+  expect_first_order("flux", "bulk_viscosity/lun", "lagged", "full");
+}
+
+TEST(TfmMms2dFull, EveryFieldConvergesAtFirstOrderWithTheFullSolidsStressImplicitViscous) {
+  expect_first_order("flux", "bulk_viscosity/lun", "implicit", "full");
 }
 
 namespace {

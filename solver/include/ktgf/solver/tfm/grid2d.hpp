@@ -158,6 +158,33 @@ struct Grid2DSetup {
   /// of a convex p_s overestimates the jump of p_s, so the force does not telescope and carries part of
   /// the bed weight by itself (benchmarks/openfoam/particle_pressure_budget.py). false: the difference.
   bool solids_pressure_slope_form = false;
+  /// The solids shear stress as the divergence of the full Newtonian stress,
+  /// div(mu_s (grad u + grad u^T - 2/3 div u I)) (true, the default since issue 5's comparison), or its
+  /// Laplacian form div(mu_s grad u) (false: the former default, bit-identical to it). The difference, div(mu_s grad u^T) - 2/3 grad(mu_s div u),
+  /// vanishes only for a uniform mu_s and a solenoidal u_s; in a bubbling bed mu_s jumps by orders of
+  /// magnitude between emulsion and bubbles. The full form is the one whose mean-flow dissipation is
+  /// the theta production 2 mu_s D':D' (which the theta equation already uses), and twoPhaseEulerFoam's
+  /// (kineticTheoryModel::divDevRhoReff: laplacian(rho nut, U) + div(rho nut dev2(T(grad U)))).
+  /// Discretisation: the normal part mu_s/3 joins the Laplacian's normal coefficients (as lambda_s
+  /// does); the cross parts -2/3 d/dx(mu dv/dy) + d/dy(mu_c dv/dx) (x-faces; y-faces swapped) are
+  /// explicit at the old level, cell and corner stresses differenced across the face (telescoping;
+  /// u_s = 0 along a wall: no extra wall shear). The cross coupling C is symmetric with the same cell and
+  /// corner viscosities as the implicit part A, and -(A + C), -(A - C) >= 0 (per corner
+  /// |2 u_y v_x| <= u_y^2 + v_x^2; per cell |2 k u_x v_y| <= |k| (u_x^2 + v_y^2), k = lambda_s - 2/3 mu_s).
+  /// - solids_viscous_implicit (A implicit): (M - dt A) u' = (M + dt C) u is then stable for any dt
+  ///   (its generalised eigenvalues lie in [-1, 1]).
+  /// - lagged neighbours (only A's diagonal D implicit): not so; the checkerboard mode of the explicit
+  ///   neighbours plus C grows (measured: a 10 x 40 box, h = 5 mm, u_in 0.3 m/s, |v_s| > 10 m/s at step
+  ///   72). Each face therefore gets the pseudo-mass S (u^n - u^{n+1}), S half the sum over the unknown
+  ///   neighbours of |cross coefficient| (bulk, -2/3 mu_s and corner shear per neighbour): with it
+  ///   2 (D + S) + L is diagonally dominant (Gershgorin), so the generalised eigenvalues again lie in
+  ///   [-1, 1]; S is ~0.14 D for a uniform mu_s. The flux form's lag correction takes S with D.
+  /// Verified by the manufactured solution (tfm_mms_2d_full, solids_stress = full: first order; with
+  /// the Laplacian-form sources the orders fall to 0.3-0.5), the budget's telescoping, and the box.
+  /// Why the default: on the OpenFOAM-form bubbling bed (30 x 200) the Laplacian form circulates in
+  /// two cells per half (solids descending at the walls and in the centre, dense walls +10.5 %);
+  /// the full form, like OpenFOAM, in one (descending at the walls, rising in the centre).
+  bool solids_full_stress = true;
   double u_inlet = 0.0;             ///< superficial gas velocity through the bottom [m s^-1]
   double g = 9.80665;               ///< gravity [m s^-2]
   double cfl = 0.3;                 ///< Courant number of both phases [1]
@@ -295,6 +322,10 @@ struct MomentumBudget2D {
          viscous_gas = 0, viscous_solids = 0, inertia = 0, correction = 0, momentum = 0,
          viscous_solids_bottom = 0, viscous_solids_top = 0, convection_solids_bottom = 0,
          convection_solids_top = 0;
+  /// solids_full_stress: the explicit cross parts it adds to viscous_solids (the mu_s/3 normal part
+  /// goes with the Laplacian's), and their flux through the bottom and top rows (part of
+  /// viscous_solids_bottom + _top); equal to round-off (they telescope; the side walls add nothing). 0 when off.
+  double full_stress_solids = 0, full_stress_solids_ends = 0;
 };
 
 /// The horizontal solids momentum convection of the last step (solids_flux_convection; else zeros)
@@ -417,6 +448,7 @@ class Grid2D {
   // per-cell closures of the current step
   std::vector<double> P_, G_, mus_, beta_;
   std::vector<double> lam_;  // solids bulk viscosity per cell (empty: closures.bulk_viscosity = None)
+  std::vector<double> fs_bottom_, fs_top_, fs_face_;  // solids_full_stress: its flux through the bottom / top row per column [N m^-1]
   std::vector<double> lam1_;  // algebraic theta: lambda_s(theta = 1) per cell (bulk viscosity only)
   Stencil5 pa_, ca_;
   Pcg5 pcg_;
