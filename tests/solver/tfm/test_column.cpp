@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
+#include <vector>
 
 #include "ktgf/solver/tfm/column.hpp"
 
@@ -197,4 +199,52 @@ TEST(TfmColumn, PackedBedBelowMinimumFluidisationHasTheErgunPressureDrop) {
   const double dp = c.pressure()[2] - c.pressure()[40];
   EXPECT_NEAR(dp / ergun, 1.0, 1e-3);
   for (std::size_t f = 1; f <= 50; ++f) EXPECT_LT(std::abs(c.u_s()[f]), 1e-4) << "face " << f;
+}
+
+TEST(TfmColumn, ExactlyEmptyFreeboardCellsStayFiniteWithTheDefaultClosures) {
+  // A bed under a freeboard whose cells hold exactly alpha_s = 0 (the natural state above a bed),
+  // default closures (Lun g0, Lun kinetic pressure, Johnson-Jackson friction, Gidaspow drag). The
+  // implicit fraction correction needs G = dp_s/dalpha_s = rho_s theta (1 + 4(1+e) alpha g0 +
+  // 2(1+e) alpha^2 g0') in every cell; at alpha_s = 0 its limit is rho_s theta. Before the fix the
+  // dual-number G was NaN there (g0' of Lun is +inf at 0, times alpha^2 = 0) and the first step
+  // turned the whole column NaN. Settling (closed) and gas-through (above U_mf), theta frozen and
+  // transported.
+  for (const double u_in : {0.0, 0.25}) {
+    for (const bool theta_eq : {false, true}) {
+      ColumnSetup s;
+      s.cells = 40;
+      s.height = 0.4;
+      s.u_inlet = u_in;
+      s.theta_equation = theta_eq;
+      Column c(s);
+      std::vector<double> a(40, 0.0);
+      for (std::size_t k = 0; k < 20; ++k) a[k] = 0.45;  // bed below, a[20..39] = 0 exactly
+      c.initialise(a, 1e-3);
+      const double m0 = c.diagnostics().solids_mass;
+      auto all_finite = [](const std::vector<double>& v) {
+        for (double x : v)
+          if (!std::isfinite(x)) return false;
+        return true;
+      };
+      for (int n = 0; n < 20; ++n) {
+        c.step(1e-3);
+        const std::string where = "u_inlet " + std::to_string(u_in) + ", theta_equation " +
+                                  std::to_string(theta_eq) + ", step " + std::to_string(n + 1);
+        ASSERT_TRUE(all_finite(c.alpha_s())) << where;
+        ASSERT_TRUE(all_finite(c.theta())) << where;
+        ASSERT_TRUE(all_finite(c.pressure())) << where;
+        ASSERT_TRUE(all_finite(c.u_s())) << where;
+        ASSERT_TRUE(all_finite(c.u_g())) << where;
+        const auto d = c.diagnostics();
+        ASSERT_GE(d.min_alpha, -1e-14) << where;
+        ASSERT_LT(d.max_alpha, s.alpha_max) << where;
+        for (double t : c.theta()) ASSERT_GE(t, 0.0) << where;
+        ASSERT_NEAR(d.solids_mass / m0 - 1, 0.0, 1e-13) << where;
+      }
+      // a settling bed lifts nothing: the upper freeboard (x > 0.3 m) is still exactly empty
+      if (u_in == 0.0) {
+        for (std::size_t k = 30; k < 40; ++k) EXPECT_EQ(c.alpha_s()[k], 0.0) << "cell " << k;
+      }
+    }
+  }
 }

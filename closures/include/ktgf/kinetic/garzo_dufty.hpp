@@ -20,6 +20,7 @@
 #pragma once
 #include "ktgf/core/math.hpp"
 #include "ktgf/kinetic/state.hpp"
+#include "ktgf/radial_distribution/radial_distribution.hpp"
 
 namespace ktgf::kinetic::garzo_dufty {
 
@@ -34,7 +35,7 @@ template <class T> T c_star(const T& e) noexcept {
 
 /// p* = p / (n T) = 1 + 2 (1+e) phi chi.
 template <class T> T p_star(const T& phi, const T& chi, const T& e) noexcept {
-  return T(1) + T(2) * (T(1) + e) * phi * chi;
+  return T(1) + T(2) * (T(1) + e) * radial_distribution::alpha_g0(phi, chi);  // finite dual slope at phi = 0
 }
 
 /// zeta0* = zeta0 / nu0 = (5/12) chi (1 - e^2)(1 + 3 c*/32): cooling rate of the HCS.

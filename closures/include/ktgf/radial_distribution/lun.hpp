@@ -6,7 +6,8 @@ namespace ktgf::radial_distribution {
 // Lun et al. (1984) / Sinclair & Jackson (1989) / Ding & Gidaspow (1990) form:
 //   g0 = [1 - (alpha_s/alpha_max)^(1/3)]^-1,
 // g0 -> 1 as alpha_s -> 0, simple-pole divergence at alpha_s = alpha_max. OpenFOAM's SinclairJackson
-// and MFiX's legacy G_0 write the same law. (Its dilute slope is infinite: g0 ~ 1 + (a/a_max)^(1/3).)
+// and MFiX's legacy G_0 write the same law. (Its dilute slope is infinite: g0 ~ 1 + (a/a_max)^(1/3);
+// a dual number at alpha_s = 0 carries g0' = +inf, so collisional terms form alpha_s g0 by alpha_g0.)
 struct Lun {
   static constexpr ModelMeta meta{
       "radial_distribution/lun", "Lun / Sinclair-Jackson",

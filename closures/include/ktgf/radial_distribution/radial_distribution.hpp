@@ -36,6 +36,17 @@ T g0_prime(const Model& model, const Args<T>& a) noexcept {
   return model(Args<Dual<T>>{Dual<T>{a.alpha_s, T(1)}, Dual<T>{a.alpha_max, T(0)}}).d;
 }
 
+/// alpha_s * g0, the factor of every collisional term, with the product rule's alpha_s g0' term at its
+/// limit where alpha_s is exactly 0. Every g0 of this family has g0' = O(alpha_s^(-2/3)) as alpha_s -> 0
+/// (Lun's cube root is the strongest; the others are analytic at 0), so d(alpha_s g0)/d alpha_s =
+/// g0 + alpha_s g0' -> g0(0). A dual-number Lun g0 at alpha_s = 0 carries its true slope g0' = +inf,
+/// and the plain product would form 0 * inf = NaN (an exactly empty cell then poisons the solids-pressure
+/// slope dp_s/dalpha_s of a solver). Plain scalars: the plain product (bit-identical).
+template <class T> constexpr T alpha_g0(const T& alpha_s, const T& g0) noexcept { return alpha_s * g0; }
+template <class T> constexpr Dual<T> alpha_g0(const Dual<T>& alpha_s, const Dual<T>& g0) noexcept {
+  return {alpha_g0(alpha_s.v, g0.v), alpha_s.d * g0.v + (alpha_s.v == T(0) ? T(0) : alpha_s.v * g0.d)};
+}
+
 template <class Model, class T>
 inline void batch(const Model& model, std::span<const T> alpha_s, std::span<const T> alpha_max,
                   std::span<T> g0) noexcept {

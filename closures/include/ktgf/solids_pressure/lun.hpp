@@ -19,7 +19,8 @@ struct Lun {
       {}, {}, "Kinetic part rho_s alpha_s theta, collisional part 2(1+e) rho_s alpha_s^2 g0 theta."};
   template <class T> T kinetic(const Args<T>& s) const noexcept { return s.rho_s * s.alpha_s * s.theta; }
   template <class T> T collisional(const Args<T>& s) const noexcept {
-    return T(2) * (T(1) + s.e) * s.rho_s * sq(s.alpha_s) * s.g0 * s.theta;
+    // alpha_s (alpha_s g0): finite dual slope at alpha_s = 0 also for Lun's g0 (see alpha_g0)
+    return T(2) * (T(1) + s.e) * s.rho_s * s.alpha_s * radial_distribution::alpha_g0(s.alpha_s, s.g0) * s.theta;
   }
   template <class T> T operator()(const Args<T>& s) const noexcept { return kinetic(s) + collisional(s); }
 };

@@ -27,7 +27,7 @@ struct MaAhmadi {
   double mu_fric = 0.0;
   template <class T> T operator()(const Args<T>& s) const noexcept {
     const T corr = T(0.5) * (T(1) + s.e) * (T(1) - s.e + T(2 * mu_fric));
-    return s.alpha_s * s.rho_s * s.theta * (T(1) + T(4) * s.alpha_s * s.g0 + corr);
+    return s.alpha_s * s.rho_s * s.theta * (T(1) + T(4) * radial_distribution::alpha_g0(s.alpha_s, s.g0) + corr);
   }
 };
 

@@ -30,7 +30,8 @@ inline void batch(const Model& model, std::span<const kinetic::State<T>> states,
 }
 
 /// Elasticity modulus d p_s / d alpha_s including d g0 / d alpha_s, with g0 taken from the radial
-/// distribution model `rdf` (g0 = Dual{g0, g0'}; s.g0 is ignored).
+/// distribution model `rdf` (g0 = Dual{g0, g0'}; s.g0 is ignored). Finite at alpha_s = 0 for every g0,
+/// also Lun's with g0'(0) = +inf: the models form alpha_s g0 with radial_distribution::alpha_g0.
 template <class Model, class Radial, class T>
 T dp_dalpha(const Model& model, const Radial& rdf, const kinetic::State<T>& s) noexcept {
   return kinetic::d_dalpha<radial_distribution::Args>(model, rdf, s);
