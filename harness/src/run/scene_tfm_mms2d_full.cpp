@@ -62,6 +62,10 @@
 // finest pair (orders above 1 capped at 1). Also checked: the solids volume budget (content change =
 // integrated S_a to round-off, closed box).
 // Measured, 16 -> 32 -> 64 (errors at 64: alpha_s, u_s, v_s, u_g, v_g, p, theta):
+//   solids_stress = full (default): 2.6e-3, 1.5e-2, 1.7e-2, 1.7e-2, 7.1e-3, 6.1e-5, 6.1e-3; orders
+//     1.12 / 1.06, 1.08 / 1.03, 1.08 / 1.03, 1.04 / 1.02, 1.06 / 1.01, 1.09 / 1.03, 1.13 / 1.07;
+//     64 -> 128 1.03, 1.02, 1.01, 1.01, 1.00, 1.02, 1.03 (128: 5036 steps, 148 s). The figures
+//     below are the Laplacian form's (solids_stress = laplacian):
 //   solids_convection = flux (default; the tfm_bubbling_bed default): 2.7e-3, 1.6e-2, 1.8e-2,
 //     1.8e-2, 7.6e-3, 6.4e-5, 6.4e-3; orders 1.12 / 1.07, 1.08 / 1.04, 1.09 / 1.03, 1.05 / 1.02,
 //     1.07 / 1.02, 1.10 / 1.04, 1.13 / 1.07; 5 s (64: 879 steps to t = 4 s). With 128 (errors
@@ -666,7 +670,7 @@ SceneKind tfm_mms_2d_full_scene() {
   d["steady"] = true;
   d["solids_convection"] = "flux";
   d["solids_viscous"] = "lagged";
-  d["solids_stress"] = "laplacian";  // full: div(mu_s (grad u + grad u^T - 2/3 div u I)), its source below
+  d["solids_stress"] = "full";  // the solver's default (grid2d.hpp); laplacian: div(mu_s grad u) alone
   d["convection"] = true;
   d["viscous"] = true;
   d["drag"] = true;

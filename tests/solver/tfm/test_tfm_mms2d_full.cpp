@@ -1,6 +1,7 @@
 // The 2D manufactured solution of the full two-fluid system (scene tfm_mms_2d_full, steady, through
 // run_scene): every field's error (alpha_s, u_s, v_s, u_g, v_g, p, theta) falls at first order with
-// h on a small ladder, with both solids convection forms, and the solids volume budget closes to
+// h on a small ladder, with both solids convection forms and both solids stress forms (full, the
+// default, and laplacian), and the solids volume budget closes to
 // round-off; one linearised theta pass per step keeps the steady errors and the unsteady orders.
 #include <gtest/gtest.h>
 
@@ -16,7 +17,7 @@ using harness::json;
 namespace {
 
 void expect_first_order(const std::string& solids_convection, const std::string& bulk = "none",
-                        const std::string& solids_viscous = "lagged", const std::string& solids_stress = "laplacian") {
+                        const std::string& solids_viscous = "lagged", const std::string& solids_stress = "full") {
   const auto out = harness::run_scene(harness::resolve_scene({{"scene", "tfm_mms_2d_full"},
                                                               {"grid_ladder", {8, 16, 32}},
                                                               {"solids_convection", solids_convection},
@@ -61,21 +62,22 @@ TEST(TfmMms2dFull, EveryFieldConvergesAtFirstOrderWithBulkViscosityImplicitVisco
   expect_first_order("flux", "bulk_viscosity/lun", "implicit");
 }
 
-// solids_stress = full: the sources carry the rest of the Newtonian stress, d/dx_m (mu_s du_m/dx_k)
-// - 2/3 d/dx_k (mu_s div u_s); the solver's explicit cross parts and mu_s/3 normal part must match it.
-// Measured with the solver's full stress but the Laplacian-form sources: the orders fall to
-// 0.41-0.55 at 16 -> 32 on this ladder (8 / 16 / 32; ratio < 1.47, the test asks > 1.74) and to
-// 0.26-0.36 at 32 -> 64, so the ladder sees the form.
-TEST(TfmMms2dFull, EveryFieldConvergesAtFirstOrderWithTheFullSolidsStress) {
-  expect_first_order("flux", "none", "lagged", "full");
+// solids_stress = full (the default, above): the sources carry the rest of the Newtonian stress,
+// d/dx_m (mu_s du_m/dx_k) - 2/3 d/dx_k (mu_s div u_s); the solver's explicit cross parts and mu_s/3
+// normal part must match it. Measured with the solver's full stress but the Laplacian-form sources:
+// the orders fall to 0.41-0.55 at 16 -> 32 on this ladder (8 / 16 / 32; ratio < 1.47, the test asks
+// > 1.74) and to 0.26-0.36 at 32 -> 64, so the ladder sees the form. The former Laplacian form
+// (solids_stress = laplacian) with its own sources:
+TEST(TfmMms2dFull, EveryFieldConvergesAtFirstOrderWithTheLaplacianSolidsStress) {
+  expect_first_order("flux", "none", "lagged", "laplacian");
 }
 
-TEST(TfmMms2dFull, EveryFieldConvergesAtFirstOrderWithTheFullSolidsStressAndBulkViscosity) {
-  expect_first_order("flux", "bulk_viscosity/lun", "lagged", "full");
+TEST(TfmMms2dFull, EveryFieldConvergesAtFirstOrderWithTheLaplacianSolidsStressAndBulkViscosity) {
+  expect_first_order("flux", "bulk_viscosity/lun", "lagged", "laplacian");
 }
 
-TEST(TfmMms2dFull, EveryFieldConvergesAtFirstOrderWithTheFullSolidsStressImplicitViscous) {
-  expect_first_order("flux", "bulk_viscosity/lun", "implicit", "full");
+TEST(TfmMms2dFull, EveryFieldConvergesAtFirstOrderWithTheLaplacianSolidsStressImplicitViscous) {
+  expect_first_order("flux", "bulk_viscosity/lun", "implicit", "laplacian");
 }
 
 namespace {
