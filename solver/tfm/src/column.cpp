@@ -52,6 +52,7 @@ Column::Column(ColumnSetup setup) : s_(std::move(setup)), dx_(s_.height / s_.cel
   p_.assign(n, 0.0);
   us_.assign(n + 1, 0.0);
   ug_.assign(n + 1, 0.0);
+  fs_.assign(n + 1, 0.0);
 }
 
 void Column::initialise(const std::vector<double>& alpha_s, double theta) {
@@ -65,6 +66,7 @@ void Column::initialise(const std::vector<double>& alpha_s, double theta) {
     ug_[f] = s_.u_inlet / (1.0 - alpha_[k]);
     us_[f] = 0.0;
   }
+  std::fill(fs_.begin(), fs_.end(), 0.0);
   alpha_prev_ = alpha_;
   theta_prev_ = theta_;
   us_prev_ = us_;
@@ -257,6 +259,7 @@ void Column::momentum_step(double dt) {
     const double a = af[F];
     us_[F] = u_s;
     ug_[F] = (j - a * u_s) / (1.0 - a);
+    fs_[F] = aup[F] * u_s;  // the face flux that moved alpha_s (alpha_s += delta is its divergence)
     // the gas pressure gradient that balances the corrected velocities (gas momentum)
     grad_p[F] = (coef_bg[F] - coef_ag[F] * ug_[F] + coef_beta[F] * u_s) / (1.0 - a);
   }
@@ -297,11 +300,18 @@ void Column::theta_step(double dt, const std::vector<double>& alpha_n, const std
       c0k[k] = 1.0 / dt;
     }
   }
+  // Advection with the continuity's own solids flux fs (the face flux whose divergence moved
+  // alpha_s in momentum_step) times a TVD face value of theta, as the 2D solver (grid2d_theta.cpp):
+  // with continuity, the discrete (alpha theta)^{n+1} is then alpha^{n+1} times a weighted mean
+  // of the thetas that entered the cell. The former flux, a separate TVD face value of the
+  // product alpha theta times u_s, is not that: at a bed surface the limiter of alpha_s took the
+  // (empty) downwind value while the one of alpha theta took the upwind value, so a face carried
+  // 1.7e-9 m/s of solids with 2.6e-7 m^3/s^3 of alpha theta: theta 156 per unit solids, 540 x the
+  // donor cell's 0.29 (measured, 40 cells, u_inlet 0.25, t = 0.284 s: theta 176 at alpha_s 1.7e-10).
   if (s_.momentum && N > 1) {
-    std::vector<double> q(N);
-    for (std::size_t k = 0; k < N; ++k) q[k] = alpha_n[k] * theta_n[k];
     std::vector<double> fq(N + 1, 0.0);
-    for (std::size_t f = 1; f < N; ++f) fq[f] = std::max(tvd_face(q, int(f), us_[f] > 0), 0.0) * us_[f];
+    for (std::size_t f = 1; f < N; ++f)
+      if (fs_[f] != 0.0) fq[f] = fs_[f] * std::max(tvd_face(theta_n, int(f), fs_[f] > 0), 0.0);
     for (std::size_t k = 0; k < N; ++k) {
       adv[k] = (fq[k + 1] - fq[k]) / dx_;
       div[k] = (us_[k + 1] - us_[k]) / dx_;

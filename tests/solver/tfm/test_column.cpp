@@ -248,3 +248,58 @@ TEST(TfmColumn, ExactlyEmptyFreeboardCellsStayFiniteWithTheDefaultClosures) {
     }
   }
 }
+
+TEST(TfmColumn, TraceSolidsAboveABedCarryOnlyTheThetaTheyReceiveAndTheirCompressionHeating) {
+  // Bubbling-onset bed (u_inlet 0.25 m/s, ~2.5 U_mf of 0.5 mm sand) under an exactly empty
+  // freeboard, default closures, theta transported, 0.5 s. Bound, by hand, for a trace cell
+  // (alpha_s < 1e-6 after the step) from the terms the column's theta equation holds there:
+  //   (3/2) rho_s [(alpha theta)' - alpha theta + (dt/dx) (F_+ theta_+ - F_- theta_-)]
+  //       = -dt p_s' div u_s - dt gamma_s',          alpha' = alpha - (dt/dx) (F_+ - F_-),
+  // F the continuity's solids fluxes, theta_+- their face values (van Leer, between the two
+  // cells of the face, so <= Theta = max theta^n over cells k-2..k+2), p_s = rho_s alpha theta
+  // (1 + 2(1+e) alpha g0) -> rho_s alpha theta (the correction is < 1e-5 at alpha_s < 1e-6),
+  // gamma_s >= 0 (a sink). No other production in 1D (no shear, no fluctuation exchange). The
+  // inertia (alpha theta)' is taken with alpha' floored at alpha_floor (so p_s/rho_s over it is
+  // alpha' / max(alpha', alpha_floor) theta'). With the upwind outflow value this gives, backward
+  // Euler, compression implicit in theta':
+  //   theta' <= Theta / (1 - (2/3) dt max(-div u_s, 0) alpha' / max(alpha', alpha_floor)) = C Theta.
+  // (The ghost velocities above a bed converge at up to 1e4 s^-1, so the floor matters there.)
+  // Test: theta' <= 2 C Theta (the factor 2 is a margin for the van Leer outflow value, which may
+  // lie below the cell's own theta). Measured: max theta' / (C Theta) = 1.000 with the fix; 535
+  // before it (theta 176 m^2/s^2 at alpha_s 1.7e-10, t = 0.284 s, next to a cell at theta 0.29):
+  // the alpha theta flux was a separate TVD value of the product, whose limiter took the upwind
+  // value where the one of alpha_s took the empty downwind value.
+  ColumnSetup s;
+  s.cells = 40;
+  s.height = 0.4;
+  s.u_inlet = 0.25;
+  s.theta_equation = true;
+  Column c(s);
+  std::vector<double> a(40, 0.0);
+  for (std::size_t k = 0; k < 20; ++k) a[k] = 0.45;  // a[20..39] = 0 exactly
+  c.initialise(a, 1e-3);
+  int trace_samples = 0;
+  double worst = 0, worst_t = 0, worst_theta = 0;
+  while (c.time() < 0.5) {
+    const std::vector<double> theta_n = c.theta();
+    const double dt = c.step(1e-3);
+    const auto &al = c.alpha_s(), &th = c.theta(), &us = c.u_s();
+    for (std::size_t k = 0; k < al.size(); ++k) {
+      if (!(al[k] < 1e-6)) continue;
+      ++trace_samples;
+      double big = 0;
+      for (std::size_t j = (k >= 2 ? k - 2 : 0); j <= std::min(k + 2, al.size() - 1); ++j) big = std::max(big, theta_n[j]);
+      const double div = (us[k + 1] - us[k]) / c.dx();
+      const double C = 1.0 / (1.0 - (2.0 / 3.0) * dt * std::max(-div, 0.0) * al[k] / std::max(al[k], s.alpha_floor));
+      ASSERT_GT(C, 0.0);
+      const double r = big > 0 ? th[k] / (C * big) : (th[k] > 0 ? 1e300 : 0.0);
+      if (r > worst) {
+        worst = r;
+        worst_t = c.time();
+        worst_theta = th[k];
+      }
+    }
+  }
+  EXPECT_GT(trace_samples, 1000);  // the bed did lift trace solids into the freeboard
+  EXPECT_LE(worst, 2.0) << "theta " << worst_theta << " m^2/s^2 at t = " << worst_t << " s";
+}

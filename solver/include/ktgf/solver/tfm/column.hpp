@@ -120,6 +120,7 @@ class Column {
   std::size_t steps_ = 0;
   std::vector<double> alpha_, alpha_prev_, theta_, theta_prev_, p_;
   std::vector<double> us_, ug_, us_prev_, ug_prev_;
+  std::vector<double> fs_;  ///< solids volume flux of the last momentum step per face [m s^-1] (continuity's)
   bool have_prev_ = false;
   double dt_prev_ = 0;
   int last_theta_iterations_ = 0;
