@@ -347,7 +347,8 @@ void Grid2D::momentum_step(double dt) {
         // normal-direction coefficients: mu_s, plus lambda_s with the bulk viscosity
         const double mxl = (bulk ? mus_[cl] + lam_[cl] : mus_[cl]) + third * mus_[cl],
                      mxr = (bulk ? mus_[cr] + lam_[cr] : mus_[cr]) + third * mus_[cr];
-        const double nb_s = lap(us_, mxl, mxr, corner(j - 1), corner(j), ds);
+        const double cs = corner(j - 1), cn = corner(j);  // the face's south / north corner viscosities
+        const double nb_s = lap(us_, mxl, mxr, cs, cn, ds);
         // full stress, lagged neighbours: the explicit cross coupling to v_s (below) gets the pseudo-mass
         // S (u^n - u^{n+1}) with S half its row sum of |coefficients| (per unknown v_s: bulk and -2/3 mu
         // normal parts with the corner shear), so that the split stays stable for any dt (the note on
@@ -355,7 +356,6 @@ void Grid2D::momentum_step(double dt) {
         double S = 0;
         if (full_stress && !vimp) {
           const double kr = (bulk ? lam_[cr] : 0.0) - 2.0 / 3.0 * mus_[cr], kl = (bulk ? lam_[cl] : 0.0) - 2.0 / 3.0 * mus_[cl];
-          const double cn = corner(j), cs = corner(j - 1);
           S = 0.5 * ((j + 1 < ny ? std::abs(kr + cn) + std::abs(kl + cn) : 0.0) + (j > 0 ? std::abs(kr + cs) + std::abs(kl + cs) : 0.0)) /
               (dx_ * dy_);
           ds += S;
@@ -365,11 +365,11 @@ void Grid2D::momentum_step(double dt) {
           const std::size_t k = kx(i, j);
           vfx_[k] = F;
           vx_.east[k] = i + 1 < nx || per ? mxr / (dx_ * dx_) : 0.0;
-          vx_.north[k] = j + 1 < ny ? corner(j) / (dy_ * dy_) : 0.0;
+          vx_.north[k] = j + 1 < ny ? cn / (dy_ * dy_) : 0.0;
         } else {
           b_s += nb_s;
           double dummy = 0;
-          b_s += lagc(lap(ones_x, mxl, mxr, corner(j - 1), corner(j), dummy) + S, us_, us_m1_, F, rs * as * c0, as);
+          b_s += lagc(lap(ones_x, mxl, mxr, cs, cn, dummy) + S, us_, us_m1_, F, rs * as * c0, as);
         }
         if (bulk)  // the cross part d/dx (lambda_s dv_s/dy), explicit (v_s = 0 on the bottom and top faces)
           b_s += (lam_[cr] * (vs_[yf(i, j + 1)] - vs_[yf(i, j)]) -
@@ -379,7 +379,7 @@ void Grid2D::momentum_step(double dt) {
           const int il = wc(i - 1);
           auto dvdy = [&](int ii) { return (vs_[yf(ii, j + 1)] - vs_[yf(ii, j)]) / dy_; };
           b_s += -2.0 / 3.0 * (mus_[cr] * dvdy(i) - mus_[cl] * dvdy(il)) / dx_ +
-                 (corner(j) * (vs_[yf(i, j + 1)] - vs_[yf(il, j + 1)]) - corner(j - 1) * (vs_[yf(i, j)] - vs_[yf(il, j)])) /
+                 (cn * (vs_[yf(i, j + 1)] - vs_[yf(il, j + 1)]) - cs * (vs_[yf(i, j)] - vs_[yf(il, j)])) /
                      (dx_ * dy_);
         }
         if (mwalls && (j == 0 || j + 1 == ny)) {

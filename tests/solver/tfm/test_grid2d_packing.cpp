@@ -46,24 +46,29 @@ std::vector<double> settling_bed(const Grid2D& g) {
   return a;
 }
 
-struct SettleRun {
-  double max_alpha = 0, min_alpha = 1, worst_drift = 0, max_div = 0;
-  int limited_samples = 0;
+// the extremes of a run's diagnostics, taken at the samples of settle() or at every step of per_step()
+struct BoundsRun {
+  double max_alpha = 0, min_alpha = 1, worst_drift = 0, max_div = 0, max_speed = 0;
+  int limited = 0;  ///< samples (settle) or steps (per_step) with a limited face
+  void add(const Grid2D& g, double m0) {
+    const auto d = g.diagnostics();
+    max_alpha = std::max(max_alpha, d.max_alpha);
+    min_alpha = std::min(min_alpha, d.min_alpha);
+    worst_drift = std::max(worst_drift, std::abs(d.solids_mass / m0 - 1));
+    max_div = std::max(max_div, d.max_divergence);
+    max_speed = std::max(max_speed, d.max_speed);
+    limited += d.packing_limited_faces > 0;
+  }
 };
 
-SettleRun settle(Grid2DSetup s, double t_end) {
+BoundsRun settle(Grid2DSetup s, double t_end) {
   Grid2D g(s);
   g.initialise(settling_bed(g), 1e-4);
   const double m0 = g.diagnostics().solids_mass;
-  SettleRun r;
+  BoundsRun r;
   for (int k = 1; g.time() < t_end - 1e-12; ++k) {
     g.run_until(std::min(t_end, 0.01 * k));
-    const auto d = g.diagnostics();
-    r.max_alpha = std::max(r.max_alpha, d.max_alpha);
-    r.min_alpha = std::min(r.min_alpha, d.min_alpha);
-    r.worst_drift = std::max(r.worst_drift, std::abs(d.solids_mass / m0 - 1));
-    r.max_div = std::max(r.max_div, d.max_divergence);
-    r.limited_samples += d.packing_limited_faces > 0;
+    r.add(g, m0);
   }
   return r;
 }
@@ -90,16 +95,16 @@ TEST(TfmGrid2DPacking, CappedFrictionCannotCarryTheSettledBed_HandCalculation) {
 
 TEST(TfmGrid2DPacking, SettledBedStaysBelowAlphaMaxWithMassConserved) {
   Grid2DSetup s = settling_box();
-  const SettleRun on = settle(s, 1.0);
+  const BoundsRun on = settle(s, 1.0);
   EXPECT_LE(on.max_alpha, s.alpha_max) << on.max_alpha - s.alpha_max;  // the bound, at every sample
   EXPECT_GT(on.max_alpha, s.alpha_max - 1e-3);     // the bed did reach the packing limit
   EXPECT_GE(on.min_alpha, -1e-7);
   EXPECT_LT(on.worst_drift, 1e-13);                // the limit moves no mass in or out
   EXPECT_LT(on.max_div, 1e-8);                     // the gas took the difference: div F = 0 holds
-  EXPECT_GT(on.limited_samples, 0);
+  EXPECT_GT(on.limited, 0);
   // the former (unbounded) continuity packs the same box above alpha_max: the test has power
   s.packing_limiter = false;
-  const SettleRun off = settle(s, 1.0);
+  const BoundsRun off = settle(s, 1.0);
   EXPECT_GT(off.max_alpha, s.alpha_max + 5e-3);
   EXPECT_LT(off.worst_drift, 1e-13);
 }
@@ -108,10 +113,10 @@ TEST(TfmGrid2DPacking, PeriodicBoxStaysBelowAlphaMax) {
   // the same box x-periodic (the limit's fluxes wrap across the periodic face)
   Grid2DSetup s = settling_box();
   s.periodic_x = true;
-  const SettleRun on = settle(s, 0.6);
+  const BoundsRun on = settle(s, 0.6);
   EXPECT_LE(on.max_alpha, s.alpha_max);
   EXPECT_LT(on.worst_drift, 1e-13);
-  EXPECT_GT(on.limited_samples, 0);
+  EXPECT_GT(on.limited, 0);
 }
 
 TEST(TfmGrid2DPacking, UntouchedWhereTheBoundIsNotActive) {
@@ -152,25 +157,15 @@ TEST(TfmGrid2DPacking, UntouchedWhereTheBoundIsNotActive) {
 
 namespace {
 
-struct StepRun {
-  double max_alpha = 0, min_alpha = 1, worst_drift = 0, max_speed = 0;
-  int limited_steps = 0;
-};
-
 // every step of [0, t_end] (not only samples): the bounds, the mass, the largest face speed
-StepRun per_step(const Grid2DSetup& s, const std::vector<double>& a0, double t_end) {
+BoundsRun per_step(const Grid2DSetup& s, const std::vector<double>& a0, double t_end) {
   Grid2D g(s);
   g.initialise(a0, 1e-4);
   const double m0 = g.diagnostics().solids_mass;
-  StepRun r;
+  BoundsRun r;
   while (g.time() < t_end - 1e-12) {
     g.step(t_end - g.time());
-    const auto d = g.diagnostics();
-    r.max_alpha = std::max(r.max_alpha, d.max_alpha);
-    r.min_alpha = std::min(r.min_alpha, d.min_alpha);
-    r.worst_drift = std::max(r.worst_drift, std::abs(d.solids_mass / m0 - 1));
-    r.max_speed = std::max(r.max_speed, d.max_speed);
-    r.limited_steps += d.packing_limited_faces > 0;
+    r.add(g, m0);
   }
   return r;
 }
@@ -195,12 +190,12 @@ TEST(TfmGrid2DPacking, Bdf2SettledBedStaysBelowAlphaMaxWithMassConserved) {
   Grid2DSetup s = settling_box();
   s.scheme = TimeScheme::bdf2;
   Grid2D g0(s);
-  const StepRun r = per_step(s, settling_bed(g0), 1.0);
+  const BoundsRun r = per_step(s, settling_bed(g0), 1.0);
   EXPECT_LE(r.max_alpha, s.alpha_max + 1e-12) << r.max_alpha - s.alpha_max;
   EXPECT_GT(r.max_alpha, s.alpha_max - 1e-3);  // the bed did reach the packing limit
   EXPECT_GE(r.min_alpha, -1e-13 * s.alpha_max);  // the lower bound acts below -1e-13 alpha_max
   EXPECT_LT(r.worst_drift, 1e-12);
-  EXPECT_GT(r.limited_steps, 0);
+  EXPECT_GT(r.limited, 0);
 }
 
 TEST(TfmGrid2DPacking, Bdf2ViolentBubblingBoxStaysBounded) {
@@ -209,11 +204,11 @@ TEST(TfmGrid2DPacking, Bdf2ViolentBubblingBoxStaysBounded) {
   for (const TimeScheme sch : {TimeScheme::bdf2, TimeScheme::backward_euler}) {
     const Grid2DSetup s = bubbling_box(1.0, sch);
     Grid2D g0(s);
-    const StepRun r = per_step(s, test::bubbling_fill(g0), 0.5);
+    const BoundsRun r = per_step(s, test::bubbling_fill(g0), 0.5);
     EXPECT_LE(r.max_alpha, s.alpha_max + 1e-12) << r.max_alpha - s.alpha_max;
     EXPECT_GE(r.min_alpha, -1e-13);  // to round-off: the limit leaves cells within 6e-14 below 0
     EXPECT_LT(r.worst_drift, 1e-12);
-    EXPECT_GT(r.limited_steps, 0);
+    EXPECT_GT(r.limited, 0);
     EXPECT_LT(r.max_speed, 20.0);  // the limit never raises a face speed (measured max 6-8 m/s)
   }
 }
@@ -225,13 +220,13 @@ TEST(TfmGrid2DPacking, BubblingBoxStaysNonNegative) {
     Grid2DSetup s = bubbling_box(0.3, sch);
     Grid2D g0(s);
     const auto a0 = test::bubbling_fill(g0);
-    const StepRun on = per_step(s, a0, 0.5);
+    const BoundsRun on = per_step(s, a0, 0.5);
     EXPECT_GE(on.min_alpha, -1e-13);
     EXPECT_LT(on.max_alpha, s.alpha_max);
     EXPECT_LT(on.worst_drift, 1e-12);
-    EXPECT_GT(on.limited_steps, 0);
+    EXPECT_GT(on.limited, 0);
     s.positivity_limiter = false;
-    const StepRun off = per_step(s, a0, 0.5);
+    const BoundsRun off = per_step(s, a0, 0.5);
     EXPECT_LT(off.min_alpha, -1e-9);
   }
 }
@@ -269,11 +264,11 @@ TEST(TfmGrid2DPacking, Bdf2PeriodicBoxStaysBelowAlphaMax) {
   s.periodic_x = true;
   s.scheme = TimeScheme::bdf2;
   Grid2D g0(s);
-  const StepRun r = per_step(s, settling_bed(g0), 0.6);
+  const BoundsRun r = per_step(s, settling_bed(g0), 0.6);
   EXPECT_LE(r.max_alpha, s.alpha_max + 1e-12) << r.max_alpha - s.alpha_max;
   EXPECT_GE(r.min_alpha, -1e-13);
   EXPECT_LT(r.worst_drift, 1e-12);
-  EXPECT_GT(r.limited_steps, 0);
+  EXPECT_GT(r.limited, 0);
 }
 
 TEST(TfmGrid2DPacking, Bdf2HundredMetresPerSecondInletStaysBelowAlphaMax_Scene) {
